@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: MIT
+# Dependencies point one way: common <- geometry <- io <- scene <- stereo <- edges, texture.
+add_subdirectory(common)
+add_subdirectory(geometry)
+add_subdirectory(io)
+add_subdirectory(scene)
+add_subdirectory(stereo)
+add_subdirectory(edges)
+add_subdirectory(texture)

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+#include "core/common/options.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+namespace ecvgrasp {
+
+OptionOverride ParseOverride(const std::string& text) {
+  const auto eq = text.find('=');
+  const auto dot = text.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 ||
+      dot + 1 == eq || eq + 1 == text.size()) {
+    throw InputError("--set", text, "expected stage.option=value");
+  }
+  OptionOverride o;
+  o.stage = text.substr(0, dot);
+  o.name = text.substr(dot + 1, eq - dot - 1);
+  o.value = text.substr(eq + 1);
+  return o;
+}
+
+void ParseOptionValue(const std::string& qualified, const std::string& text, bool& out) {
+  if (text == "true" || text == "1" || text == "on") {
+    out = true;
+  } else if (text == "false" || text == "0" || text == "off") {
+    out = false;
+  } else {
+    throw InputError("--set", qualified, fmt::format("expected true/false, got '{}'", text));
+  }
+}
+
+void ParseOptionValue(const std::string& qualified, const std::string& text, int& out) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || v < -2147483647L || v > 2147483647L) {
+    throw InputError("--set", qualified, fmt::format("expected an integer, got '{}'", text));
+  }
+  out = static_cast<int>(v);
+}
+
+void ParseOptionValue(const std::string& qualified, const std::string& text, double& out) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(v)) {
+    throw InputError("--set", qualified, fmt::format("expected a finite number, got '{}'", text));
+  }
+  out = v;
+}
+
+void ParseOptionValue(const std::string& qualified, const std::string& text, float& out) {
+  double v = 0;
+  ParseOptionValue(qualified, text, v);
+  out = static_cast<float>(v);
+}
+
+void CheckAllOverridesUsed(const std::vector<OptionOverride>& overrides,
+                           const std::vector<std::string>& known_stages) {
+  for (const OptionOverride& o : overrides) {
+    if (o.used) continue;
+    if (std::find(known_stages.begin(), known_stages.end(), o.stage) == known_stages.end()) {
+      std::string list;
+      for (const auto& s : known_stages) list += (list.empty() ? "" : ", ") + s;
+      throw InputError("--set", o.stage + "." + o.name,
+                       fmt::format("unknown stage '{}' (stages: {})", o.stage, list));
+    }
+  }
+}
+
+}  // namespace ecvgrasp

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// Options structs and `--set stage.option=value` overrides.
+//
+// Every stage's Options struct lists its fields once, in a member template
+//
+//   template <class V> void Visit(V&& v) {
+//     v("spacing", spacing, "px: minimum distance between primitives");
+//   }
+//
+// which gives, for free, overrides from the command line, JSON dumps of the exact
+// configuration for reports, and error messages that name the field. Supported field types:
+// bool, int, double, float.
+#pragma once
+
+#include <map>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/errors.h"
+
+namespace ecvgrasp {
+
+// One `--set stage.option=value`.
+struct OptionOverride {
+  std::string stage;
+  std::string name;
+  std::string value;
+  bool used = false;
+};
+
+// Parses "stage.option=value"; throws InputError naming `--set` on malformed text.
+OptionOverride ParseOverride(const std::string& text);
+
+// Parses a field value; throws InputError naming `--set` and `stage.name`.
+void ParseOptionValue(const std::string& qualified, const std::string& text, bool& out);
+void ParseOptionValue(const std::string& qualified, const std::string& text, int& out);
+void ParseOptionValue(const std::string& qualified, const std::string& text, double& out);
+void ParseOptionValue(const std::string& qualified, const std::string& text, float& out);
+
+// Applies every override whose stage is `stage` to `options`, marking it used. Unknown option
+// names for this stage throw InputError.
+template <class Options>
+void ApplyOverrides(const std::string& stage, std::vector<OptionOverride>& overrides,
+                    Options& options) {
+  for (OptionOverride& o : overrides) {
+    if (o.stage != stage) continue;
+    bool found = false;
+    options.Visit([&](const char* name, auto& field, const char* /*doc*/) {
+      if (o.name == name) {
+        ParseOptionValue(stage + "." + o.name, o.value, field);
+        found = true;
+      }
+    });
+    if (!found) {
+      throw InputError("--set", stage + "." + o.name, "no such option in stage '" + stage + "'");
+    }
+    o.used = true;
+  }
+}
+
+// Throws InputError for the first override no stage took (unknown stage name).
+void CheckAllOverridesUsed(const std::vector<OptionOverride>& overrides,
+                           const std::vector<std::string>& known_stages);
+
+// {"name": value, ...} in declaration order is not kept by nlohmann::json; the report shows
+// the fields sorted, which is what a reader comparing two runs wants anyway.
+template <class Options>
+nlohmann::json OptionsToJson(const Options& options) {
+  nlohmann::json j = nlohmann::json::object();
+  const_cast<Options&>(options).Visit(
+      [&](const char* name, auto& field, const char* /*doc*/) { j[name] = field; });
+  return j;
+}
+
+}  // namespace ecvgrasp

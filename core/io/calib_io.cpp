@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: MIT
+#include "core/io/calib_io.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <opencv2/core/eigen.hpp>
+
+#include "core/common/errors.h"
+
+namespace ecvgrasp {
+namespace {
+
+bool Has(const cv::FileStorage& fs, const char* key) { return !fs[key].empty(); }
+
+cv::Mat ReadMatrix(const cv::FileStorage& fs, const std::filesystem::path& file, const char* key,
+                   int rows, int cols) {
+  cv::Mat m;
+  try {
+    fs[key] >> m;
+  } catch (const cv::Exception&) {
+    throw InputError(file.string(), key, "not a matrix");
+  }
+  if (m.empty()) throw InputError(file.string(), key, "missing or not a matrix");
+  if ((rows > 0 && m.rows != rows) || (cols > 0 && m.cols != cols)) {
+    throw InputError(file.string(), key,
+                     fmt::format("expected {}x{}, got {}x{}", rows, cols, m.rows, m.cols));
+  }
+  m.convertTo(m, CV_64F);
+  if (!cv::checkRange(m)) throw InputError(file.string(), key, "contains NaN or infinity");
+  return m;
+}
+
+double ReadNumber(const cv::FileStorage& fs, const std::filesystem::path& file, const char* key) {
+  const cv::FileNode n = fs[key];
+  if (n.empty()) throw InputError(file.string(), key, "missing");
+  if (!n.isReal() && !n.isInt()) throw InputError(file.string(), key, "not a number");
+  const double v = static_cast<double>(n);
+  if (!std::isfinite(v)) throw InputError(file.string(), key, "not finite");
+  return v;
+}
+
+cv::Size ReadImageSize(const cv::FileStorage& fs, const std::filesystem::path& file) {
+  if (Has(fs, "image_width") || Has(fs, "image_height")) {
+    const double w = ReadNumber(fs, file, "image_width");
+    const double h = ReadNumber(fs, file, "image_height");
+    if (w < 16 || h < 16 || w != std::floor(w) || h != std::floor(h)) {
+      throw InputError(file.string(), "image_width", "image size must be whole pixels >= 16");
+    }
+    return {static_cast<int>(w), static_cast<int>(h)};
+  }
+  throw InputError(file.string(), "image_width", "missing (and image_height)");
+}
+
+}  // namespace
+
+CalibrationFile ReadCalibration(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError(file.string(), "", "calibration file not found");
+  }
+  cv::FileStorage fs;
+  try {
+    fs.open(file.string(), cv::FileStorage::READ);
+  } catch (const cv::Exception&) {
+    throw InputError(file.string(), "", "malformed calibration file (OpenCV FileStorage)");
+  }
+  if (!fs.isOpened()) throw InputError(file.string(), "", "cannot read calibration file");
+
+  CalibrationFile out;
+  const cv::Size size = ReadImageSize(fs, file);
+  out.image_size = size;
+  PinholeCamera cam;
+  cam.width = size.width;
+  cam.height = size.height;
+
+  if (Has(fs, "K") || Has(fs, "baseline")) {
+    const cv::Mat k = ReadMatrix(fs, file, "K", 3, 3);
+    cam.fx = k.at<double>(0, 0);
+    cam.fy = k.at<double>(1, 1);
+    cam.cx = k.at<double>(0, 2);
+    cam.cy = k.at<double>(1, 2);
+    out.rig.baseline = ReadNumber(fs, file, "baseline");
+  } else if (Has(fs, "P1") && Has(fs, "P2") && !Has(fs, "M1")) {
+    // stereoRectify output: P2(0,3) = -fx * B.
+    const cv::Mat p1 = ReadMatrix(fs, file, "P1", 3, 4);
+    const cv::Mat p2 = ReadMatrix(fs, file, "P2", 3, 4);
+    cam.fx = p1.at<double>(0, 0);
+    cam.fy = p1.at<double>(1, 1);
+    cam.cx = p1.at<double>(0, 2);
+    cam.cy = p1.at<double>(1, 2);
+    if (std::abs(p2.at<double>(1, 3)) > 1e-9 * std::abs(p2.at<double>(0, 3))) {
+      throw InputError(file.string(), "P2", "vertical stereo rigs are not supported");
+    }
+    out.rig.baseline = -p2.at<double>(0, 3) / p2.at<double>(0, 0);
+  } else if (Has(fs, "M1") || Has(fs, "M2") || Has(fs, "R") || Has(fs, "T")) {
+    out.rectified = false;
+    out.M1 = ReadMatrix(fs, file, "M1", 3, 3);
+    out.M2 = ReadMatrix(fs, file, "M2", 3, 3);
+    if (!Has(fs, "D1") || !Has(fs, "D2")) {
+      throw InputError(file.string(), Has(fs, "D1") ? "D2" : "D1",
+                       "missing: a pair that is not rectified needs distortion coefficients");
+    }
+    out.D1 = ReadMatrix(fs, file, "D1", 0, 0);
+    out.D2 = ReadMatrix(fs, file, "D2", 0, 0);
+    out.R = ReadMatrix(fs, file, "R", 3, 3);
+    out.T = ReadMatrix(fs, file, "T", 0, 0);
+    if (out.T.total() != 3) throw InputError(file.string(), "T", "expected 3 elements");
+    out.T = out.T.reshape(1, 3);
+    return out;
+  } else {
+    throw InputError(file.string(), "K",
+                     "missing: need K and baseline (rectified), P1 and P2, or M1 D1 M2 D2 R T");
+  }
+
+  if (!(cam.fx > 0) || !(cam.fy > 0)) throw InputError(file.string(), "K", "focal length must be > 0");
+  if (!(out.rig.baseline > 0)) {
+    throw InputError(file.string(), "baseline", "must be > 0 (right camera along +x of the left)");
+  }
+  out.rig.camera = cam;
+  if (Has(fs, "world_from_cam")) {
+    const cv::Mat m = ReadMatrix(fs, file, "world_from_cam", 4, 4);
+    Eigen::Matrix4d e;
+    cv::cv2eigen(m, e);
+    Eigen::Isometry3d t;
+    t.matrix() = e;
+    out.rig.world_from_cam = t;
+  }
+  if (Has(fs, "table_plane")) {
+    cv::Mat m = ReadMatrix(fs, file, "table_plane", 0, 0);
+    if (m.total() != 4) throw InputError(file.string(), "table_plane", "expected [a, b, c, d]");
+    m = m.reshape(1, 4);
+    Eigen::Vector4d p(m.at<double>(0), m.at<double>(1), m.at<double>(2), m.at<double>(3));
+    const double n = p.head<3>().norm();
+    if (n < 1e-9) throw InputError(file.string(), "table_plane", "normal is zero");
+    out.rig.table_plane_in_cam = p / n;
+  }
+  return out;
+}
+
+void WriteCalibration(const std::filesystem::path& file, const StereoRig& rig) {
+  cv::FileStorage fs(file.string(), cv::FileStorage::WRITE);
+  if (!fs.isOpened()) throw WorkError(fmt::format("{}: cannot write calibration", file.string()));
+  fs << "image_width" << rig.camera.width;
+  fs << "image_height" << rig.camera.height;
+  cv::Mat k, p1, p2;
+  cv::eigen2cv(rig.camera.K(), k);
+  cv::eigen2cv(Eigen::Matrix<double, 3, 4>(rig.P1()), p1);
+  cv::eigen2cv(Eigen::Matrix<double, 3, 4>(rig.P2()), p2);
+  fs << "K" << k;
+  fs << "baseline" << rig.baseline;
+  fs << "P1" << p1;
+  fs << "P2" << p2;
+  if (rig.world_from_cam) {
+    cv::Mat m;
+    cv::eigen2cv(Eigen::Matrix4d(rig.world_from_cam->matrix()), m);
+    fs << "world_from_cam" << m;
+  }
+  if (rig.table_plane_in_cam) {
+    cv::Mat m;
+    cv::eigen2cv(Eigen::Vector4d(*rig.table_plane_in_cam), m);
+    fs << "table_plane" << m.reshape(1, 1);
+  }
+}
+
+}  // namespace ecvgrasp

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "core/io/json_file.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/common/errors.h"
+
+namespace ecvgrasp {
+
+nlohmann::json ReadJsonFile(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError(file.string(), "", "file not found or not a regular file");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "cannot open for reading");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  try {
+    return nlohmann::json::parse(buffer.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the 1-based offset; give a line number, which is what an editor shows.
+    const std::string text = buffer.str();
+    const size_t upto = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(upto), '\n');
+    throw InputError(file.string(), "", fmt::format("malformed JSON at line {}", line));
+  }
+}
+
+void WriteTextFile(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw WorkError(fmt::format("{}: cannot write file", file.string()));
+}
+
+void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& j) {
+  WriteTextFile(file, j.dump(1) + "\n");
+}
+
+}  // namespace ecvgrasp

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+
+namespace ecvgrasp {
+
+// Bad input never leaves a half-written output: commands write into a fresh temporary
+// sibling folder and Commit() renames it onto the final path (replacing an earlier output
+// there). If the object dies uncommitted, the temporary folder is removed.
+class StagedOutputDir {
+ public:
+  explicit StagedOutputDir(std::filesystem::path final_dir);
+  ~StagedOutputDir();
+  StagedOutputDir(const StagedOutputDir&) = delete;
+  StagedOutputDir& operator=(const StagedOutputDir&) = delete;
+
+  const std::filesystem::path& path() const { return staging_; }
+  const std::filesystem::path& final_path() const { return final_; }
+  void Commit();
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+}  // namespace ecvgrasp

@@ -1,0 +1,1 @@
+# scene model, loader, textures, shapes

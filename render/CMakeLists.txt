@@ -1,0 +1,2 @@
+add_subdirectory(embree)
+add_subdirectory(overlay)

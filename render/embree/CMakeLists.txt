@@ -1,0 +1,1 @@
+# Embree stereo renderer (stereo_renderer.h)

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// Embree ray tracer for camera images: the rectified stereo pair of a Scene with ground truth.
+// Takes the in-memory scene (core/scene/scene.h); knows nothing about scene files.
+#pragma once
+
+#include "core/common/options.h"
+#include "core/io/stereo_frame.h"
+#include "core/scene/scene.h"
+
+namespace ecvgrasp {
+
+struct RenderOptions {
+  int samples_per_pixel = 4;  // anti-aliasing samples per pixel (stratified jitter), >= 1
+  bool shadows = true;        // shadow rays towards every light
+  bool noise = true;          // apply the scene's sensor-noise model
+  int threads = 0;            // 0 = all cores
+
+  template <class V>
+  void Visit(V&& v) {
+    v("spp", samples_per_pixel, "anti-aliasing samples per pixel (>= 1)");
+    v("shadows", shadows, "cast shadow rays");
+    v("noise", noise, "apply the scene's sensor noise");
+    v("threads", threads, "worker threads, 0 = all cores");
+  }
+  void Check() const;  // throws InputError naming the field
+};
+
+// Renders left and right images (8-bit sRGB, BGR) and left-camera ground truth. Deterministic:
+// the same scene (including its seed) and options give identical pixels.
+StereoFrame RenderStereo(const Scene& scene, const RenderOptions& options);
+
+}  // namespace ecvgrasp

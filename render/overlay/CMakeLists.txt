@@ -1,0 +1,1 @@
+# edges and texture layer drawing; owned by the branches (see layer.h)

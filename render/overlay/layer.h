@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+// A report layer: one image the scene page shows (an overlay over the left image, or a full
+// image such as the disparity), with its title and feature counts.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace ecvgrasp {
+
+struct ReportLayer {
+  std::string id;       // file stem and HTML id, [a-z0-9_-]
+  std::string title;    // shown to the user
+  std::string branch;   // "input", "ground truth", "edges", "texture"
+  std::string caption;  // one sentence: what the colours mean
+  cv::Mat image;        // CV_8UC3 BGR (drawn over a dimmed copy of the left image) or CV_8UC4
+  std::vector<std::pair<std::string, long>> counts;  // e.g. {"primitives (left)", 1234}
+};
+
+}  // namespace ecvgrasp

@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: MIT
+include(GoogleTest)
+
+# ecvgrasp_test(<name> SOURCES ... DEPS ...): one GoogleTest binary registered with CTest.
+# Tests find the build's binaries and the source tree through these definitions.
+function(ecvgrasp_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${ECVGRASP_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} ecv_testing GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(testing)
+foreach(dir common geometry io scene stereo edges texture render app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
