@@ -1,9 +1,122 @@
 // SPDX-License-Identifier: MIT
+// ecvgrasp command line. Exit codes: 0 success, 1 failure during work, 2 bad usage or input
+// (one line on stderr saying what and where).
+#include <cstdio>
+#include <iostream>
+
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "app/commands.h"
+#include "app/version.h"
+#include "core/common/errors.h"
+
+namespace {
+
+void AddCommon(CLI::App* cmd, ecvgrasp::CommonArgs& common) {
+  cmd->add_option("--set", common.set,
+                  "Override a stage option, stage.option=value (repeatable), e.g. "
+                  "--set render.spp=8");
+  cmd->add_option("--seed", common.seed, "Seed replacing every scene's seed (noise, sampling)");
+}
+
+int Fail(int code, const std::string& message) {
+  std::fprintf(stderr, "ecvgrasp: error: %s\n", message.c_str());
+  return code;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"ecvgrasp: grasping unknown objects from stereo with an Early Cognitive Vision system"};
-  app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
+  namespace fs = std::filesystem;
+  auto logger = spdlog::stderr_logger_st("ecvgrasp");
+  logger->set_pattern("ecvgrasp: %v");
+  spdlog::set_default_logger(logger);
+
+  CLI::App app{
+      "ecvgrasp: grasping unknown objects from stereo with an Early Cognitive Vision hierarchy.\n"
+      "Exit codes: 0 success, 1 failure during work, 2 bad usage or bad input."};
+  app.set_version_flag("--version", ecvgrasp::kVersion);
+  app.require_subcommand(1, 1);
+
+  ecvgrasp::CommonArgs common;
+  for (int i = 0; i < argc; ++i) common.command_line += (i ? " " : "") + std::string(argv[i]);
+
+  fs::path scene, out, left, right, calib;
+  std::vector<fs::path> scenes;
+  std::string title = "ecvgrasp report";
+
+  CLI::App* render = app.add_subcommand(
+      "render", "Render a scene into a rectified stereo pair with calibration and ground truth:\n"
+                "left.png, right.png, calib.yml, gt/depth.tiff, gt/ids.png, gt/normals.tiff");
+  render->add_option("SCENE", scene, "Scene file (ecvgrasp-scene/1 JSON)")->required();
+  render->add_option("--out", out, "Output folder (created; replaced if an earlier output)")
+      ->required();
+  AddCommon(render, common);
+
+  CLI::App* analyze = app.add_subcommand(
+      "analyze", "Build the ECV hierarchy of a scene (rendered first) or of a real rectified pair;\n"
+                 "writes hierarchy.json and options.json");
+  analyze->add_option("SCENE", scene, "Scene file; or give --left, --right and --calib");
+  analyze->add_option("--left", left, "Left image of a real pair");
+  analyze->add_option("--right", right, "Right image of a real pair");
+  analyze->add_option("--calib", calib, "Calibration of a real pair (calib.yml or OpenCV stereo YAML)");
+  analyze->add_option("--out", out, "Output folder")->required();
+  AddCommon(analyze, common);
+
+  CLI::App* report = app.add_subcommand(
+      "report", "Run the whole pipeline on scenes and write static HTML: index.html plus one page\n"
+                "per scene (opens from disk, no network)");
+  report->add_option("SCENE", scenes, "Scene files")->required();
+  report->add_option("--out", out, "Output folder")->required();
+  report->add_option("--title", title, "Title of the index page");
+  AddCommon(report, common);
+
+  CLI::App* demo = app.add_subcommand(
+      "demo", "Run the embedded default suite (scenes/demo) end to end and print the path of its "
+              "index.html");
+  demo->add_option("--out", out, "Output folder")->required();
+  AddCommon(demo, common);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return Fail(2, std::string(e.what()) + " (see ecvgrasp --help)");
+  }
+
+  try {
+    if (render->parsed()) {
+      ecvgrasp::RunRender(scene, out, common);
+    } else if (analyze->parsed()) {
+      const bool pair = !left.empty() || !right.empty() || !calib.empty();
+      if (pair == !scene.empty()) {
+        return Fail(2, "analyze: give either SCENE or all of --left, --right and --calib");
+      }
+      if (pair && (left.empty() || right.empty() || calib.empty())) {
+        return Fail(2, std::string("analyze: ") + (left.empty() ? "--left" : right.empty() ? "--right" : "--calib") +
+                           " is missing (a real pair needs --left, --right and --calib)");
+      }
+      ecvgrasp::RunAnalyze({scene, left, right, calib}, out, common);
+    } else if (report->parsed()) {
+      const fs::path index = ecvgrasp::RunReport(scenes, out, common, title);
+      std::cout << index.string() << "\n";
+    } else if (demo->parsed()) {
+      const fs::path index = ecvgrasp::RunDemo(out, common);
+      std::cout << index.string() << "\n";
+    }
+  } catch (const ecvgrasp::InputError& e) {
+    return Fail(2, e.what());
+  } catch (const ecvgrasp::WorkError& e) {
+    return Fail(1, e.what());
+  } catch (const std::exception& e) {
+    return Fail(1, e.what());
+  }
   return 0;
 }

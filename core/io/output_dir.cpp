@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <fstream>
+
 #include <fmt/format.h>
 
 #include "core/common/errors.h"
@@ -15,11 +17,24 @@ StagedOutputDir::StagedOutputDir(fs::path final_dir) : final_(fs::absolute(final
   if (final_.has_filename() == false) final_ = final_.parent_path();
   const fs::path parent = final_.parent_path();
   std::error_code ec;
+  if (fs::exists(final_, ec)) {
+    if (!fs::is_directory(final_, ec)) {
+      throw InputError("--out", final_.string(), "exists and is not a folder");
+    }
+    if (!fs::is_empty(final_, ec) && !fs::exists(final_ / kOutputMarker, ec)) {
+      throw InputError("--out", final_.string(),
+                       "folder exists, is not empty and was not written by ecvgrasp; refusing to "
+                       "replace it");
+    }
+  }
   fs::create_directories(parent, ec);
   if (ec) throw InputError("--out", "", fmt::format("cannot create '{}': {}", parent.string(), ec.message()));
   for (int attempt = 0;; ++attempt) {
     staging_ = parent / fmt::format(".{}.partial-{}-{}", final_.filename().string(), getpid(), attempt);
-    if (fs::create_directory(staging_, ec)) break;
+    if (fs::create_directory(staging_, ec)) {
+      std::ofstream(staging_ / kOutputMarker) << "written by ecvgrasp; safe to replace\n";
+      break;
+    }
     if (attempt > 100 || (ec && ec != std::errc::file_exists)) {
       throw InputError("--out", "", fmt::format("cannot create a folder beside '{}'", final_.string()));
     }

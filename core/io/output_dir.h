@@ -6,8 +6,12 @@
 namespace ecvgrasp {
 
 // Bad input never leaves a half-written output: commands write into a fresh temporary
-// sibling folder and Commit() renames it onto the final path (replacing an earlier output
-// there). If the object dies uncommitted, the temporary folder is removed.
+// sibling folder and Commit() renames it onto the final path. An existing final folder is
+// replaced only when it is empty or was written by ecvgrasp (it holds the marker file
+// kOutputMarker); anything else is refused up front, so a mistyped --out never deletes a user's
+// folder. If the object dies uncommitted, the temporary folder is removed.
+inline constexpr const char* kOutputMarker = ".ecvgrasp-output";
+
 class StagedOutputDir {
  public:
   explicit StagedOutputDir(std::filesystem::path final_dir);

@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+#include "app/commands.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
+#include <spdlog/spdlog.h>
+
+#include "app/pipeline.h"
+#include "app/report_writer.h"
+#include "core/common/errors.h"
+#include "core/io/image_io.h"
+#include "core/io/json_file.h"
+#include "core/io/output_dir.h"
+#include "core/scene/scene_loader.h"
+#include "render/embree/stereo_renderer.h"
+
+namespace ecvgrasp {
+namespace fs = std::filesystem;
+
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Scene LoadSceneWithSeed(const fs::path& file, const CommonArgs& common) {
+  Scene scene = LoadScene(file);
+  if (common.seed) scene.seed = *common.seed;
+  return scene;
+}
+
+// A folder name from a scene name: lower-case [a-z0-9-_], unique within `taken`.
+std::string Slug(const std::string& name, std::set<std::string>& taken) {
+  std::string s;
+  for (char c : name) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) {
+      s += static_cast<char>(std::tolower(u));
+    } else if (c == '-' || c == '_') {
+      s += c;
+    } else if (!s.empty() && s.back() != '-') {
+      s += '-';
+    }
+  }
+  if (s.empty()) s = "scene";
+  std::string unique = s;
+  for (int i = 2; taken.count(unique); ++i) unique = fmt::format("{}-{}", s, i);
+  taken.insert(unique);
+  return unique;
+}
+
+std::string JoinOverrides(const std::vector<std::string>& set) {
+  std::string out;
+  for (const auto& s : set) out += (out.empty() ? "" : " ") + ("--set " + s);
+  return out;
+}
+
+}  // namespace
+
+fs::path ScenesDir() {
+  if (const char* env = std::getenv("ECVGRASP_SCENES"); env && *env) return env;
+  return fs::path(ECVGRASP_SOURCE_DIR) / "scenes";
+}
+
+void RunRender(const fs::path& scene_file, const fs::path& out, const CommonArgs& common) {
+  const PipelineOptions options = MakePipelineOptions(common.set);
+  const Scene scene = LoadSceneWithSeed(scene_file, common);
+  StagedOutputDir staged(out);
+  spdlog::info("rendering {} ({}x{}, {} spp)", scene.name, scene.rig.camera.width,
+               scene.rig.camera.height, options.render.samples_per_pixel);
+  const StereoFrame frame = RenderStereo(scene, options.render);
+  WriteStereoFrame(staged.path(), frame);
+  staged.Commit();
+  spdlog::info("wrote {}", staged.final_path().string());
+}
+
+void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs& common) {
+  const PipelineOptions options = MakePipelineOptions(common.set);
+  // Read and check every input before the output folder is touched.
+  std::optional<Scene> scene;
+  StereoFrame frame;
+  if (!input.scene.empty()) {
+    scene = LoadSceneWithSeed(input.scene, common);
+  } else {
+    frame = ReadRectifiedPair(input.left, input.right, input.calib);
+  }
+  StagedOutputDir staged(out);
+  if (scene) frame = RenderStereo(*scene, options.render);
+  const AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/false);
+  WriteJsonFile(staged.path() / "hierarchy.json", result.hierarchy);
+  WriteJsonFile(staged.path() / "options.json", PipelineOptionsToJson(options));
+  staged.Commit();
+  spdlog::info("wrote {}", (staged.final_path() / "hierarchy.json").string());
+}
+
+fs::path RunReport(const std::vector<fs::path>& scene_files, const fs::path& out,
+                   const CommonArgs& common, const std::string& title) {
+  const PipelineOptions options = MakePipelineOptions(common.set);
+  if (scene_files.empty()) throw InputError("report", "SCENE", "at least one scene file is needed");
+  // Validate every scene before any work, so bad input leaves nothing behind.
+  std::vector<Scene> scenes;
+  for (const fs::path& f : scene_files) scenes.push_back(LoadSceneWithSeed(f, common));
+
+  StagedOutputDir staged(out);
+  IndexInput index;
+  index.title = title;
+  index.command = common.command_line;
+  index.overrides = JoinOverrides(common.set);
+  index.seed = common.seed.value_or(scenes.front().seed);
+  std::set<std::string> taken = {"assets"};
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const Scene& scene = scenes[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    spdlog::info("[{}/{}] {}: rendering", i + 1, scenes.size(), scene.name);
+    const StereoFrame frame = RenderStereo(scene, options.render);
+    const double render_s = SecondsSince(t0);
+    spdlog::info("[{}/{}] {}: analysing", i + 1, scenes.size(), scene.name);
+    AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/true);
+
+    const std::string slug = Slug(scene.name, taken);
+    const fs::path dir = staged.path() / "scenes" / slug;
+    fs::create_directories(dir);
+    ScenePageInput page;
+    page.name = scene.name;
+    page.category = scene.category;
+    page.file = scene.file.string();
+    page.seed = scene.seed;
+    for (const SceneObject& o : scene.objects) {
+      page.objects.push_back({o.name, o.model_file.string()});
+    }
+    page.frame = &frame;
+    page.layers = std::move(result.layers);
+    page.summary.push_back({"render time (s)", fmt::format("{:.2f}", render_s)});
+    for (auto& s : result.summary) page.summary.push_back(std::move(s));
+    page.hierarchy = std::move(result.hierarchy);
+    page.options = PipelineOptionsToJson(options);
+    WriteScenePage(dir, page);
+
+    cv::Mat thumb;
+    cv::resize(frame.left, thumb, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+    WritePng(dir / "thumb.png", thumb);
+
+    IndexRow row;
+    row.name = scene.name;
+    row.category = scene.category;
+    row.file = scene.file.string();
+    row.page = "scenes/" + slug + "/index.html";
+    row.thumb = "scenes/" + slug + "/thumb.png";
+    row.objects = static_cast<int>(scene.objects.size());
+    if (index.count_columns.empty()) {
+      for (const auto& [name, value] : result.headline_counts) index.count_columns.push_back(name);
+    }
+    for (const auto& [name, value] : result.headline_counts) row.counts.push_back(value);
+    row.seconds = SecondsSince(t0);
+    index.rows.push_back(std::move(row));
+  }
+  WriteIndexPage(staged.path(), index);
+  staged.Commit();
+  return staged.final_path() / "index.html";
+}
+
+fs::path RunDemo(const fs::path& out, const CommonArgs& common) {
+  const fs::path dir = ScenesDir() / "demo";
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  if (ec || files.empty()) {
+    throw InputError(dir.string(), "", "no demo scenes found (set ECVGRASP_SCENES to the scenes/ folder)");
+  }
+  std::sort(files.begin(), files.end());
+  return RunReport(files, out, common, "ecvgrasp demo suite");
+}
+
+}  // namespace ecvgrasp

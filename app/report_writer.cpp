@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+#include "app/report_writer.h"
+
+#include <fmt/format.h>
+
+#include <mustache.hpp>
+
+#include "app/embedded_files.h"
+#include "app/version.h"
+#include "core/common/errors.h"
+#include "core/io/image_io.h"
+#include "core/io/json_file.h"
+
+namespace ecvgrasp {
+namespace fs = std::filesystem;
+namespace mstch = kainjow::mustache;
+
+namespace {
+
+// nlohmann JSON -> mustache data. Numbers are formatted here so pages never show
+// "0.30000000000000004".
+mstch::data ToMustache(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::object: {
+      mstch::data d{mstch::data::type::object};
+      for (auto it = j.begin(); it != j.end(); ++it) d.set(it.key(), ToMustache(it.value()));
+      return d;
+    }
+    case nlohmann::json::value_t::array: {
+      mstch::data d{mstch::data::type::list};
+      for (const auto& v : j) d.push_back(ToMustache(v));
+      return d;
+    }
+    case nlohmann::json::value_t::string:
+      return mstch::data{j.get<std::string>()};
+    case nlohmann::json::value_t::boolean:
+      return mstch::data{j.get<bool>()};
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+      return mstch::data{std::to_string(j.get<long long>())};
+    case nlohmann::json::value_t::number_float:
+      return mstch::data{fmt::format("{:.4g}", j.get<double>())};
+    default:
+      return mstch::data{mstch::data::type::bool_false};
+  }
+}
+
+const std::string& Embedded(const std::string& name) {
+  const auto& files = EmbeddedFiles();
+  const auto it = files.find(name);
+  if (it == files.end()) throw WorkError(fmt::format("report template '{}' is not embedded", name));
+  return it->second;
+}
+
+}  // namespace
+
+std::string RenderTemplate(const std::string& name, const nlohmann::json& data) {
+  mstch::mustache tmpl{Embedded(name)};
+  if (!tmpl.is_valid()) {
+    throw WorkError(fmt::format("report template '{}': {}", name, tmpl.error_message()));
+  }
+  return tmpl.render(ToMustache(data));
+}
+
+void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
+  WriteStereoFrame(dir, *in.frame);
+  fs::create_directories(dir / "layers");
+
+  // Group layers by branch, keeping first-seen branch order.
+  nlohmann::json branches = nlohmann::json::array();
+  for (const ReportLayer& layer : in.layers) {
+    const std::string file = "layers/" + layer.id + ".png";
+    WritePng(dir / file, layer.image);
+    nlohmann::json counts = nlohmann::json::array();
+    for (size_t i = 0; i < layer.counts.size(); ++i) {
+      counts.push_back({{"name", layer.counts[i].first},
+                        {"value", layer.counts[i].second},
+                        {"last", i + 1 == layer.counts.size()}});
+    }
+    nlohmann::json l = {{"id", layer.id},           {"title", layer.title},
+                        {"caption", layer.caption}, {"file", file},
+                        {"counts", counts},         {"has_counts", !counts.empty()}};
+    if (!layer.counts.empty()) l["main_count"] = layer.counts.front().second;
+    auto it = std::find_if(branches.begin(), branches.end(),
+                           [&](const nlohmann::json& b) { return b["name"] == layer.branch; });
+    if (it == branches.end()) {
+      branches.push_back({{"name", layer.branch}, {"layers", nlohmann::json::array()}});
+      it = branches.end() - 1;
+    }
+    (*it)["layers"].push_back(l);
+  }
+  nlohmann::json summary = nlohmann::json::array();
+  for (const auto& [name, value] : in.summary) summary.push_back({{"name", name}, {"value", value}});
+  nlohmann::json objects = nlohmann::json::array();
+  for (size_t i = 0; i < in.objects.size(); ++i) {
+    objects.push_back({{"index", static_cast<long long>(i)},
+                       {"gt_id", static_cast<long long>(i + 2)},
+                       {"name", in.objects[i].name},
+                       {"model", in.objects[i].model}});
+  }
+  const StereoRig& rig = in.frame->rig;
+  const nlohmann::json data = {
+      {"name", in.name},
+      {"category", in.category.empty() ? "uncategorised" : in.category},
+      {"file", in.file},
+      {"seed", in.seed},
+      {"objects", static_cast<long long>(in.objects.size())},
+      {"object_rows", objects},
+      {"width", rig.camera.width},
+      {"height", rig.camera.height},
+      {"baseline_mm", fmt::format("{:.1f}", rig.baseline * 1000)},
+      {"branches", branches},
+      {"summary", summary},
+      {"options_json", in.options.dump(2)},
+  };
+  WriteJsonFile(dir / "hierarchy.json", in.hierarchy);
+  WriteJsonFile(dir / "options.json", in.options);
+  WriteTextFile(dir / "index.html", RenderTemplate("scene.mustache", data));
+}
+
+void WriteIndexPage(const fs::path& out, const IndexInput& in) {
+  fs::create_directories(out / "assets");
+  for (const char* asset : {"style.css", "report.js"}) {
+    WriteTextFile(out / "assets" / asset, Embedded(asset));
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  for (const IndexRow& r : in.rows) {
+    rows.push_back({{"name", r.name},
+                    {"category", r.category.empty() ? "uncategorised" : r.category},
+                    {"file", r.file},
+                    {"page", r.page},
+                    {"thumb", r.thumb},
+                    {"objects", r.objects},
+                    {"counts", r.counts},
+                    {"seconds", fmt::format("{:.1f}", r.seconds)}});
+  }
+  const nlohmann::json data = {{"title", in.title},
+                               {"version", kVersion},
+                               {"scene_count", static_cast<long long>(in.rows.size())},
+                               {"seed", in.seed},
+                               {"command", in.command},
+                               {"overrides", in.overrides.empty() ? "none" : in.overrides},
+                               {"count_columns", in.count_columns},
+                               {"scenes", rows}};
+  WriteTextFile(out / "index.html", RenderTemplate("index.mustache", data));
+}
+
+}  // namespace ecvgrasp

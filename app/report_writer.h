@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// Static HTML pages from report_templates/ (kainjow mustache; every value is HTML-escaped by
+// the template engine, so strings from scene files can never inject markup).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/stereo_frame.h"
+#include "render/overlay/layer.h"
+
+namespace ecvgrasp {
+
+struct ReportObjectRow {
+  std::string name;
+  std::string model;  // model file as named in the scene
+};
+
+// Everything one scene page shows.
+struct ScenePageInput {
+  std::string name;
+  std::string category;
+  std::string file;  // scene file (or the pair's left image)
+  int seed = 0;
+  std::vector<ReportObjectRow> objects;
+  const StereoFrame* frame = nullptr;  // left/right/calib/gt are written beside the page
+  std::vector<ReportLayer> layers;     // in display order; grouped by branch
+  std::vector<std::pair<std::string, std::string>> summary;  // counts and timings
+  nlohmann::json hierarchy;  // written as hierarchy.json
+  nlohmann::json options;    // written as options.json and shown on the page
+};
+
+// Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png,
+// hierarchy.json and options.json. `dir` must exist.
+void WriteScenePage(const std::filesystem::path& dir, const ScenePageInput& in);
+
+struct IndexRow {
+  std::string name, category, file, page, thumb;
+  int objects = 0;
+  std::vector<long> counts;  // one per IndexInput::count_columns
+  double seconds = 0;
+};
+
+struct IndexInput {
+  std::string title;
+  std::string command;  // the command line that produced the report
+  std::string overrides;
+  int seed = 0;
+  std::vector<std::string> count_columns;
+  std::vector<IndexRow> rows;
+};
+
+// Writes <out>/index.html and <out>/assets/ (CSS, JS).
+void WriteIndexPage(const std::filesystem::path& out, const IndexInput& in);
+
+// Renders an embedded template with `data`; throws WorkError on template errors.
+std::string RenderTemplate(const std::string& name, const nlohmann::json& data);
+
+}  // namespace ecvgrasp
