@@ -1,0 +1,394 @@
+// SPDX-License-Identifier: MIT
+#include "core/edges/primitives.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
+
+#include <fmt/format.h>
+#include <opencv2/core/hal/interface.h>
+#include <opencv2/imgproc.hpp>
+
+#include "core/geometry/colour.h"
+
+namespace ecvgrasp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Radial profile of the band-pass: a log-Gabor times a steep low-pass that keeps the filter
+// away from the Nyquist frequency (where the odd Riesz parts cannot be represented).
+double RadialFilter(double r, double wavelength, double bandwidth) {
+  if (r <= 0) return 0;
+  const double f0 = 1.0 / wavelength;
+  const double lb = std::log(bandwidth);
+  const double lr = std::log(r / f0);
+  const double log_gabor = std::exp(-(lr * lr) / (2 * lb * lb));
+  const double low_pass = 1.0 / (1.0 + std::pow(r / 0.45, 30));
+  return log_gabor * low_pass;
+}
+
+// Amplitude of the filter's response at an ideal grey step of contrast 1, so amplitudes are in
+// step-contrast units independent of wavelength and bandwidth. The monogenic signal of a
+// straight edge reduces to the 1D analytic signal with the same radial profile.
+double StepAmplitude(double wavelength, double bandwidth) {
+  static std::mutex mutex;
+  static std::map<std::pair<double, double>, double> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_pair(wavelength, bandwidth);
+  const auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  const int n = 2048;
+  // Square wave: 0 on [0, n/2), 1 on [n/2, n); the step at n/2 is centred on a pixel (0.5).
+  cv::Mat signal(1, n, CV_64F);
+  for (int x = 0; x < n; ++x) signal.at<double>(x) = x < n / 2 ? 0.0 : 1.0;
+  signal.at<double>(n / 2) = 0.5;
+  signal.at<double>(0) = 0.5;
+  cv::Mat spectrum;
+  cv::dft(signal, spectrum, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
+  cv::Mat even_spec = spectrum.clone(), odd_spec = spectrum.clone();
+  for (int x = 0; x < n; ++x) {
+    const double u = (x <= n / 2 ? x : x - n) / static_cast<double>(n);
+    const double g = RadialFilter(std::abs(u), wavelength, bandwidth);
+    const cv::Vec2d f = spectrum.at<cv::Vec2d>(x);
+    even_spec.at<cv::Vec2d>(x) = f * g;
+    // i * sign(u) * g * F
+    const double s = (x == 0 || x == n / 2) ? 0.0 : (u > 0 ? 1.0 : -1.0);
+    odd_spec.at<cv::Vec2d>(x) = cv::Vec2d(-f[1], f[0]) * (s * g);
+  }
+  cv::Mat even, odd;
+  cv::idft(even_spec, even, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT | cv::DFT_ROWS);
+  cv::idft(odd_spec, odd, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT | cv::DFT_ROWS);
+  const double e = even.at<double>(n / 2), o = odd.at<double>(n / 2);
+  const double a = std::sqrt(e * e + o * o);
+  cache[key] = a;
+  return a;
+}
+
+float Bilinear(const cv::Mat& m, double x, double y) {
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  const int xa = std::clamp(x0, 0, m.cols - 1), xb = std::clamp(x0 + 1, 0, m.cols - 1);
+  const int ya = std::clamp(y0, 0, m.rows - 1), yb = std::clamp(y0 + 1, 0, m.rows - 1);
+  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
+  const float* ra = m.ptr<float>(ya);
+  const float* rb = m.ptr<float>(yb);
+  return (1 - fy) * ((1 - fx) * ra[xa] + fx * ra[xb]) + fy * ((1 - fx) * rb[xa] + fx * rb[xb]);
+}
+
+Eigen::Vector3f BilinearRgb(const cv::Mat& m, double x, double y) {
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  const int xa = std::clamp(x0, 0, m.cols - 1), xb = std::clamp(x0 + 1, 0, m.cols - 1);
+  const int ya = std::clamp(y0, 0, m.rows - 1), yb = std::clamp(y0 + 1, 0, m.rows - 1);
+  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
+  auto at = [&](int r, int c) {
+    const cv::Vec3f v = m.at<cv::Vec3f>(r, c);
+    return Eigen::Vector3f(v[0], v[1], v[2]);
+  };
+  return (1 - fy) * ((1 - fx) * at(ya, xa) + fx * at(ya, xb)) +
+         fy * ((1 - fx) * at(yb, xa) + fx * at(yb, xb));
+}
+
+// Mean colour of three samples along the edge tangent around `centre`.
+Eigen::Vector3f SampleColour(const cv::Mat& rgb, const Eigen::Vector2d& centre,
+                             const Eigen::Vector2d& tangent) {
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  for (int k = -1; k <= 1; ++k) {
+    const Eigen::Vector2d p = centre + k * tangent;
+    sum += BilinearRgb(rgb, p.x(), p.y());
+  }
+  return sum / 3.0f;
+}
+
+struct Candidate {
+  float amplitude;
+  float x, y;  // sub-pixel position
+  int px, py;  // pixel it was found at
+};
+
+}  // namespace
+
+const char* ToString(IntrinsicDimension d) {
+  switch (d) {
+    case IntrinsicDimension::kI0D:
+      return "i0D";
+    case IntrinsicDimension::kI1D:
+      return "i1D";
+    case IntrinsicDimension::kI2D:
+      return "i2D";
+  }
+  return "?";
+}
+
+Eigen::Vector2d EdgePrimitive2D::Tangent() const {
+  return {std::cos(orientation), std::sin(orientation)};
+}
+Eigen::Vector2d EdgePrimitive2D::Normal() const {
+  return {-std::sin(orientation), std::cos(orientation)};
+}
+
+bool EdgePrimitive2D::operator==(const EdgePrimitive2D& o) const {
+  return position == o.position && orientation == o.orientation && phase == o.phase &&
+         amplitude == o.amplitude && coherence == o.coherence && confidence == o.confidence &&
+         length == o.length && kind == o.kind && colour_left == o.colour_left &&
+         colour_middle == o.colour_middle && colour_right == o.colour_right;
+}
+
+std::ostream& operator<<(std::ostream& os, const EdgePrimitive2D& p) {
+  return os << fmt::format(
+             "EdgePrimitive2D{{{} at ({:.2f}, {:.2f}) px, orientation {:.1f} deg, phase {:.1f} "
+             "deg, amplitude {:.3f}, coherence {:.2f}, confidence {:.2f}}}",
+             ToString(p.kind), p.position.x(), p.position.y(), p.orientation * 180 / kPi,
+             p.phase * 180 / kPi, p.amplitude, p.coherence, p.confidence);
+}
+
+void PrimitiveOptions::Check() const {
+  auto fail = [](const char* field, const std::string& what) {
+    throw InputError("--set", std::string("primitives.") + field, what);
+  };
+  if (!(reference_width >= 16)) fail("reference_width", "must be >= 16 px");
+  if (!(wavelength >= 3 && wavelength <= 64)) fail("wavelength", "must be in [3, 64] px");
+  if (!(bandwidth > 0.2 && bandwidth < 0.95)) fail("bandwidth", "must be in (0.2, 0.95)");
+  if (!(tensor_sigma > 0 && tensor_sigma <= 20)) fail("tensor_sigma", "must be in (0, 20] px");
+  if (!(i0d_amplitude > 0 && i0d_amplitude < 1)) fail("i0d_amplitude", "must be in (0, 1)");
+  if (!(i1d_coherence >= 0 && i1d_coherence <= 1)) fail("i1d_coherence", "must be in [0, 1]");
+  if (!(spacing >= 1 && spacing <= 100)) fail("spacing", "must be in [1, 100] px");
+  if (!(length > 0 && length <= 100)) fail("length", "must be in (0, 100] px");
+  if (!(colour_offset > 0 && colour_offset <= 30)) fail("colour_offset", "must be in (0, 30] px");
+  if (!(border >= 0 && border <= 200)) fail("border", "must be in [0, 200] px");
+  if (!(full_confidence_amplitude > 0)) fail("full_confidence_amplitude", "must be > 0");
+}
+
+cv::Mat GreyFromBgr(const cv::Mat& bgr) {
+  cv::Mat grey, out;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  grey.convertTo(out, CV_32F, 1.0 / 255.0);
+  return out;
+}
+
+cv::Mat LinearRgbFromBgr(const cv::Mat& bgr) {
+  const float* lut = SrgbByteToLinearTable();
+  cv::Mat out(bgr.size(), CV_32FC3);
+  for (int r = 0; r < bgr.rows; ++r) {
+    const cv::Vec3b* in = bgr.ptr<cv::Vec3b>(r);
+    cv::Vec3f* o = out.ptr<cv::Vec3f>(r);
+    for (int c = 0; c < bgr.cols; ++c) o[c] = cv::Vec3f(lut[in[c][2]], lut[in[c][1]], lut[in[c][0]]);
+  }
+  return out;
+}
+
+MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double bandwidth,
+                                 double tensor_sigma) {
+  CV_Assert(grey.type() == CV_32FC1 && !grey.empty());
+  // Pad by mirroring so the periodic DFT sees no artificial step at the image border.
+  const int pad = static_cast<int>(std::ceil(2 * wavelength)) + 2;
+  const int w = cv::getOptimalDFTSize(grey.cols + 2 * pad);
+  const int h = cv::getOptimalDFTSize(grey.rows + 2 * pad);
+  cv::Mat padded;
+  cv::copyMakeBorder(grey, padded, pad, h - grey.rows - pad, pad, w - grey.cols - pad,
+                     cv::BORDER_REFLECT_101);
+  const double mean = cv::mean(grey)[0];
+  padded -= mean;
+
+  cv::Mat spectrum;
+  cv::dft(padded, spectrum, cv::DFT_COMPLEX_OUTPUT);
+  const float norm = static_cast<float>(1.0 / StepAmplitude(wavelength, bandwidth));
+
+  // Spectra of (even + i odd_x) and of (i odd_y): even = G F, odd_j = i (u_j / |u|) G F.
+  cv::Mat spec_a(h, w, CV_32FC2), spec_b(h, w, CV_32FC2);
+  std::vector<float> ux(w);
+  for (int x = 0; x < w; ++x) ux[x] = static_cast<float>((x <= w / 2 ? x : x - w) / double(w));
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const float vy = static_cast<float>((y <= h / 2 ? y : y - h) / double(h));
+      const cv::Vec2f* f = spectrum.ptr<cv::Vec2f>(y);
+      cv::Vec2f* a = spec_a.ptr<cv::Vec2f>(y);
+      cv::Vec2f* b = spec_b.ptr<cv::Vec2f>(y);
+      const bool nyquist_row = (h % 2 == 0 && y == h / 2);
+      for (int x = 0; x < w; ++x) {
+        const float r = std::sqrt(ux[x] * ux[x] + vy * vy);
+        if (r == 0) {
+          a[x] = b[x] = cv::Vec2f(0, 0);
+          continue;
+        }
+        const float g = static_cast<float>(RadialFilter(r, wavelength, bandwidth)) * norm;
+        const bool nyquist_col = (w % 2 == 0 && x == w / 2);
+        const float rx = nyquist_col ? 0.0f : ux[x] / r;
+        const float ry = nyquist_row ? 0.0f : vy / r;
+        const cv::Vec2f gf = f[x] * g;
+        // even + i * (i rx gf) = gf * (1 - rx);  i * (i ry gf) = -ry * gf
+        a[x] = gf * (1.0f - rx);
+        b[x] = gf * (-ry);
+      }
+    }
+  });
+  cv::Mat out_a, out_b;
+  cv::idft(spec_a, out_a, cv::DFT_SCALE);
+  cv::idft(spec_b, out_b, cv::DFT_SCALE);
+  const cv::Rect roi(pad, pad, grey.cols, grey.rows);
+  cv::Mat planes_a[2], planes_b[2];
+  cv::split(out_a(roi), planes_a);
+  cv::split(out_b(roi), planes_b);
+
+  MonogenicSignal m;
+  m.even = planes_a[0].clone();
+  m.odd_x = planes_a[1].clone();
+  m.odd_y = planes_b[1].clone();
+  cv::Mat e2, ox2, oy2, oxy;
+  cv::multiply(m.even, m.even, e2);
+  cv::multiply(m.odd_x, m.odd_x, ox2);
+  cv::multiply(m.odd_y, m.odd_y, oy2);
+  cv::multiply(m.odd_x, m.odd_y, oxy);
+  cv::sqrt(e2 + ox2 + oy2, m.amplitude);
+
+  const cv::Size ksize(0, 0);
+  cv::Mat jxx, jyy, jxy;
+  cv::GaussianBlur(ox2, jxx, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
+  cv::GaussianBlur(oy2, jyy, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
+  cv::GaussianBlur(oxy, jxy, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
+  m.orientation.create(grey.size(), CV_32F);
+  m.coherence.create(grey.size(), CV_32F);
+  for (int y = 0; y < grey.rows; ++y) {
+    const float* pxx = jxx.ptr<float>(y);
+    const float* pyy = jyy.ptr<float>(y);
+    const float* pxy = jxy.ptr<float>(y);
+    float* po = m.orientation.ptr<float>(y);
+    float* pc = m.coherence.ptr<float>(y);
+    for (int x = 0; x < grey.cols; ++x) {
+      const float d = pxx[x] - pyy[x];
+      const float s = pxx[x] + pyy[x];
+      const float root = std::sqrt(d * d + 4 * pxy[x] * pxy[x]);
+      pc[x] = s > 1e-12f ? root / s : 0.0f;
+      // Normal (gradient) direction, then the edge line at +90 degrees, wrapped into [0, pi).
+      float o = 0.5f * std::atan2(2 * pxy[x], d) + static_cast<float>(kPi / 2);
+      if (o >= static_cast<float>(kPi)) o -= static_cast<float>(kPi);
+      if (o < 0) o += static_cast<float>(kPi);
+      po[x] = o;
+    }
+  }
+  return m;
+}
+
+double PhaseAt(const MonogenicSignal& m, const Eigen::Vector2d& p, double orientation) {
+  const double e = Bilinear(m.even, p.x(), p.y());
+  const double ox = Bilinear(m.odd_x, p.x(), p.y());
+  const double oy = Bilinear(m.odd_y, p.x(), p.y());
+  const double odd_n = -std::sin(orientation) * ox + std::cos(orientation) * oy;
+  return std::atan2(odd_n, e);
+}
+
+cv::Mat ClassifyIntrinsicDimension(const MonogenicSignal& m, double i0d_amplitude,
+                                   double i1d_coherence) {
+  cv::Mat out(m.amplitude.size(), CV_8UC1);
+  for (int y = 0; y < out.rows; ++y) {
+    const float* a = m.amplitude.ptr<float>(y);
+    const float* c = m.coherence.ptr<float>(y);
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
+    for (int x = 0; x < out.cols; ++x) {
+      IntrinsicDimension d = IntrinsicDimension::kI0D;
+      if (a[x] >= i0d_amplitude) {
+        d = c[x] >= i1d_coherence ? IntrinsicDimension::kI1D : IntrinsicDimension::kI2D;
+      }
+      o[x] = static_cast<std::uint8_t>(d);
+    }
+  }
+  return out;
+}
+
+std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const PrimitiveOptions& options) {
+  if (bgr.empty()) throw InputError("image", "", "empty image");
+  if (bgr.type() != CV_8UC3) throw InputError("image", "", "expected an 8-bit 3-channel image");
+  options.Check();
+  const double scale = options.Scale(bgr.cols);
+  const double wavelength = std::max(3.0, options.wavelength * scale);
+  const double spacing = std::max(1.0, options.spacing * scale);
+  const double length = options.length * scale;
+  const double offset = std::max(1.0, options.colour_offset * scale);
+  const int border = std::max(1, static_cast<int>(std::ceil(options.border * scale)));
+  if (bgr.cols <= 2 * border + 2 || bgr.rows <= 2 * border + 2) {
+    throw InputError("image", "", fmt::format("image {}x{} too small", bgr.cols, bgr.rows));
+  }
+
+  const MonogenicSignal m = ComputeMonogenic(GreyFromBgr(bgr), wavelength, options.bandwidth,
+                                             std::max(0.5, options.tensor_sigma * scale));
+  const float a_min = static_cast<float>(options.i0d_amplitude);
+
+  // Amplitude maxima across the edge (non-maximum suppression along the normal), with a
+  // parabola through the log-amplitudes for the sub-pixel offset along the normal.
+  std::vector<std::vector<Candidate>> per_row(bgr.rows);
+  cv::parallel_for_(cv::Range(border, bgr.rows - border), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const float* a = m.amplitude.ptr<float>(y);
+      const float* o = m.orientation.ptr<float>(y);
+      for (int x = border; x < bgr.cols - border; ++x) {
+        const float a0 = a[x];
+        if (a0 < a_min) continue;
+        const double nx = -std::sin(o[x]), ny = std::cos(o[x]);
+        const float ap = Bilinear(m.amplitude, x + nx, y + ny);
+        const float am = Bilinear(m.amplitude, x - nx, y - ny);
+        if (!(a0 >= ap && a0 > am)) continue;
+        const double lp = std::log(std::max(ap, 1e-6f)), lm = std::log(std::max(am, 1e-6f));
+        const double l0 = std::log(a0);
+        const double denom = lm - 2 * l0 + lp;
+        double t = denom < -1e-9 ? 0.5 * (lm - lp) / denom : 0.0;
+        t = std::clamp(t, -0.5, 0.5);
+        per_row[y].push_back(Candidate{a0, static_cast<float>(x + t * nx),
+                                       static_cast<float>(y + t * ny), x, y});
+      }
+    }
+  });
+  std::vector<Candidate> candidates;
+  for (auto& row : per_row) candidates.insert(candidates.end(), row.begin(), row.end());
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.amplitude > b.amplitude; });
+
+  // Greedy by amplitude with a grid of spacing-sized cells: a sparse, roughly even sampling.
+  const int gw = static_cast<int>(std::ceil(bgr.cols / spacing)) + 1;
+  const int gh = static_cast<int>(std::ceil(bgr.rows / spacing)) + 1;
+  std::vector<std::vector<Eigen::Vector2f>> grid(static_cast<size_t>(gw) * gh);
+  const float spacing2 = static_cast<float>(spacing * spacing);
+  const cv::Mat rgb = LinearRgbFromBgr(bgr);
+  std::vector<EdgePrimitive2D> out;
+  for (const Candidate& c : candidates) {
+    const IntrinsicDimension kind = m.coherence.at<float>(c.py, c.px) >= options.i1d_coherence
+                                        ? IntrinsicDimension::kI1D
+                                        : IntrinsicDimension::kI2D;
+    if (kind == IntrinsicDimension::kI2D && !options.keep_i2d) continue;
+    const int gx = static_cast<int>(c.x / spacing), gy = static_cast<int>(c.y / spacing);
+    bool free = true;
+    for (int dy = -1; dy <= 1 && free; ++dy) {
+      for (int dx = -1; dx <= 1 && free; ++dx) {
+        const int cx = gx + dx, cy = gy + dy;
+        if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) continue;
+        for (const Eigen::Vector2f& q : grid[static_cast<size_t>(cy) * gw + cx]) {
+          if ((q - Eigen::Vector2f(c.x, c.y)).squaredNorm() < spacing2) {
+            free = false;
+            break;
+          }
+        }
+      }
+    }
+    if (!free) continue;
+    grid[static_cast<size_t>(gy) * gw + gx].emplace_back(c.x, c.y);
+
+    EdgePrimitive2D p;
+    p.position = Eigen::Vector2d(c.x, c.y);
+    p.orientation = m.orientation.at<float>(c.py, c.px);
+    p.amplitude = c.amplitude;
+    p.coherence = m.coherence.at<float>(c.py, c.px);
+    p.kind = kind;
+    p.length = length;
+    p.phase = PhaseAt(m, p.position, p.orientation);
+    p.confidence = std::min(1.0, p.amplitude / options.full_confidence_amplitude) *
+                   std::clamp(p.coherence, 0.0, 1.0);
+    const Eigen::Vector2d t = p.Tangent(), n = p.Normal();
+    p.colour_left = SampleColour(rgb, p.position - offset * n, t);
+    p.colour_middle = SampleColour(rgb, p.position, t);
+    p.colour_right = SampleColour(rgb, p.position + offset * n, t);
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace ecvgrasp
