@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "app/commands.h"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <set>
-
-#include <fmt/format.h>
-#include <opencv2/imgproc.hpp>
-#include <spdlog/spdlog.h>
 
 #include "app/pipeline.h"
 #include "app/report_writer.h"
@@ -173,7 +173,8 @@ fs::path RunDemo(const fs::path& out, const CommonArgs& common) {
     if (entry.path().extension() == ".json") files.push_back(entry.path());
   }
   if (ec || files.empty()) {
-    throw InputError(dir.string(), "", "no demo scenes found (set ECVGRASP_SCENES to the scenes/ folder)");
+    throw InputError(dir.string(), "",
+                     "no demo scenes found (set ECVGRASP_SCENES to the scenes/ folder)");
   }
   std::sort(files.begin(), files.end());
   return RunReport(files, out, common, "ecvgrasp demo suite");

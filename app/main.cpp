@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // ecvgrasp command line. Exit codes: 0 success, 1 failure during work, 2 bad usage or input
 // (one line on stderr saying what and where).
-#include <cstdio>
-#include <iostream>
-
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
 
 #include "app/commands.h"
 #include "app/version.h"
@@ -48,34 +48,39 @@ int main(int argc, char** argv) {
   std::string title = "ecvgrasp report";
 
   CLI::App* render = app.add_subcommand(
-      "render", "Render a scene into a rectified stereo pair with calibration and ground truth:\n"
-                "left.png, right.png, calib.yml, gt/depth.tiff, gt/ids.png, gt/normals.tiff");
+      "render",
+      "Render a scene into a rectified stereo pair with calibration and ground truth:\n"
+      "left.png, right.png, calib.yml, gt/depth.tiff, gt/ids.png, gt/normals.tiff");
   render->add_option("SCENE", scene, "Scene file (ecvgrasp-scene/1 JSON)")->required();
   render->add_option("--out", out, "Output folder (created; replaced if an earlier output)")
       ->required();
   AddCommon(render, common);
 
   CLI::App* analyze = app.add_subcommand(
-      "analyze", "Build the ECV hierarchy of a scene (rendered first) or of a real rectified pair;\n"
-                 "writes hierarchy.json and options.json");
+      "analyze",
+      "Build the ECV hierarchy of a scene (rendered first) or of a real rectified pair;\n"
+      "writes hierarchy.json and options.json");
   analyze->add_option("SCENE", scene, "Scene file; or give --left, --right and --calib");
   analyze->add_option("--left", left, "Left image of a real pair");
   analyze->add_option("--right", right, "Right image of a real pair");
-  analyze->add_option("--calib", calib, "Calibration of a real pair (calib.yml or OpenCV stereo YAML)");
+  analyze->add_option("--calib", calib,
+                      "Calibration of a real pair (calib.yml or OpenCV stereo YAML)");
   analyze->add_option("--out", out, "Output folder")->required();
   AddCommon(analyze, common);
 
   CLI::App* report = app.add_subcommand(
-      "report", "Run the whole pipeline on scenes and write static HTML: index.html plus one page\n"
-                "per scene (opens from disk, no network)");
+      "report",
+      "Run the whole pipeline on scenes and write static HTML: index.html plus one page\n"
+      "per scene (opens from disk, no network)");
   report->add_option("SCENE", scenes, "Scene files")->required();
   report->add_option("--out", out, "Output folder")->required();
   report->add_option("--title", title, "Title of the index page");
   AddCommon(report, common);
 
   CLI::App* demo = app.add_subcommand(
-      "demo", "Run the embedded default suite (scenes/demo) end to end and print the path of its "
-              "index.html");
+      "demo",
+      "Run the embedded default suite (scenes/demo) end to end and print the path of its "
+      "index.html");
   demo->add_option("--out", out, "Output folder")->required();
   AddCommon(demo, common);
 
@@ -100,7 +105,10 @@ int main(int argc, char** argv) {
         return Fail(2, "analyze: give either SCENE or all of --left, --right and --calib");
       }
       if (pair && (left.empty() || right.empty() || calib.empty())) {
-        return Fail(2, std::string("analyze: ") + (left.empty() ? "--left" : right.empty() ? "--right" : "--calib") +
+        return Fail(2, std::string("analyze: ") +
+                           (left.empty()    ? "--left"
+                            : right.empty() ? "--right"
+                                            : "--calib") +
                            " is missing (a real pair needs --left, --right and --calib)");
       }
       ecvgrasp::RunAnalyze({scene, left, right, calib}, out, common);

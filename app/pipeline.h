@@ -3,11 +3,10 @@
 // stages run in order on a stereo frame, the hierarchy JSON and the report layers.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/io/stereo_frame.h"
 #include "render/embree/stereo_renderer.h"
@@ -25,9 +24,9 @@ PipelineOptions MakePipelineOptions(const std::vector<std::string>& set);
 nlohmann::json PipelineOptionsToJson(const PipelineOptions& options);
 
 struct AnalysisResult {
-  nlohmann::json hierarchy = nlohmann::json::object();  // hierarchy.json
-  std::vector<ReportLayer> layers;                      // report layers, in display order
-  std::vector<std::pair<std::string, std::string>> summary;  // counts and timings
+  nlohmann::json hierarchy = nlohmann::json::object();        // hierarchy.json
+  std::vector<ReportLayer> layers;                            // report layers, in display order
+  std::vector<std::pair<std::string, std::string>> summary;   // counts and timings
   std::vector<std::pair<std::string, long>> headline_counts;  // for the index table
 };
 

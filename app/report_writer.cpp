@@ -77,9 +77,8 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
                         {"value", layer.counts[i].second},
                         {"last", i + 1 == layer.counts.size()}});
     }
-    nlohmann::json l = {{"id", layer.id},           {"title", layer.title},
-                        {"caption", layer.caption}, {"file", file},
-                        {"counts", counts},         {"has_counts", !counts.empty()}};
+    nlohmann::json l = {{"id", layer.id}, {"title", layer.title}, {"caption", layer.caption},
+                        {"file", file},   {"counts", counts},     {"has_counts", !counts.empty()}};
     if (!layer.counts.empty()) l["main_count"] = layer.counts.front().second;
     auto it = std::find_if(branches.begin(), branches.end(),
                            [&](const nlohmann::json& b) { return b["name"] == layer.branch; });
@@ -90,7 +89,8 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
     (*it)["layers"].push_back(l);
   }
   nlohmann::json summary = nlohmann::json::array();
-  for (const auto& [name, value] : in.summary) summary.push_back({{"name", name}, {"value", value}});
+  for (const auto& [name, value] : in.summary)
+    summary.push_back({{"name", name}, {"value", value}});
   nlohmann::json objects = nlohmann::json::array();
   for (size_t i = 0; i < in.objects.size(); ++i) {
     objects.push_back({{"index", static_cast<long long>(i)},

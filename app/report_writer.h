@@ -4,11 +4,10 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/io/stereo_frame.h"
 #include "render/overlay/layer.h"
@@ -30,8 +29,8 @@ struct ScenePageInput {
   const StereoFrame* frame = nullptr;  // left/right/calib/gt are written beside the page
   std::vector<ReportLayer> layers;     // in display order; grouped by branch
   std::vector<std::pair<std::string, std::string>> summary;  // counts and timings
-  nlohmann::json hierarchy;  // written as hierarchy.json
-  nlohmann::json options;    // written as options.json and shown on the page
+  nlohmann::json hierarchy;                                  // written as hierarchy.json
+  nlohmann::json options;  // written as options.json and shown on the page
 };
 
 // Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png,

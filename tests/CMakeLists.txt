@@ -12,7 +12,7 @@ function(ecvgrasp_test name)
 endfunction()
 
 add_subdirectory(testing)
-foreach(dir common geometry io scene stereo edges texture render app)
+foreach(dir common geometry io scene stereo edges texture render app browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "core/common/options.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-
-#include <fmt/format.h>
 
 namespace ecvgrasp {
 

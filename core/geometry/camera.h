@@ -5,20 +5,19 @@
 // pixel (c, r) covers [c - 0.5, c + 0.5) x [r - 0.5, r + 0.5).
 #pragma once
 
-#include <optional>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 
 namespace ecvgrasp {
 
 struct PinholeCamera {
-  int width = 1280;   // px
-  int height = 960;   // px
-  double fx = 1100;   // px
-  double fy = 1100;   // px
-  double cx = 640;    // px
-  double cy = 480;    // px
+  int width = 1280;  // px
+  int height = 960;  // px
+  double fx = 1100;  // px
+  double fy = 1100;  // px
+  double cx = 640;   // px
+  double cy = 480;   // px
 
   Eigen::Matrix3d K() const;
   // Pixel of a point in front of the camera (z > 0).
@@ -33,7 +32,7 @@ struct PinholeCamera {
 // A rectified stereo rig: both cameras share K and orientation; the right camera centre sits
 // at +baseline along the left camera's x axis. Disparity d = u_left - u_right = fx * B / Z.
 struct StereoRig {
-  PinholeCamera camera;  // intrinsics of both rectified images
+  PinholeCamera camera;    // intrinsics of both rectified images
   double baseline = 0.12;  // m
   // Known for rendered scenes (and calibrated setups); absent for an arbitrary real pair.
   std::optional<Eigen::Isometry3d> world_from_cam;  // left camera

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "core/geometry/plane.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Eigenvalues>
 
 namespace ecvgrasp {
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/calib_io.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 #include <opencv2/core/eigen.hpp>
 
 #include "core/common/errors.h"
@@ -113,7 +113,8 @@ CalibrationFile ReadCalibration(const std::filesystem::path& file) {
                      "missing: need K and baseline (rectified), P1 and P2, or M1 D1 M2 D2 R T");
   }
 
-  if (!(cam.fx > 0) || !(cam.fy > 0)) throw InputError(file.string(), "K", "focal length must be > 0");
+  if (!(cam.fx > 0) || !(cam.fy > 0))
+    throw InputError(file.string(), "K", "focal length must be > 0");
   if (!(out.rig.baseline > 0)) {
     throw InputError(file.string(), "baseline", "must be > 0 (right camera along +x of the left)");
   }

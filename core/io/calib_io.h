@@ -7,9 +7,8 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
-
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "core/geometry/camera.h"
 

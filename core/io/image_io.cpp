@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/image_io.h"
 
+#include <fmt/format.h>
 #include <tiffio.h>
 
 #include <memory>
-#include <vector>
-
-#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "core/common/errors.h"
 
@@ -67,7 +66,8 @@ void WriteFloatTiff(const std::filesystem::path& file, const cv::Mat& image) {
   TIFFSetField(tif.get(), TIFFTAG_BITSPERSAMPLE, 32);
   TIFFSetField(tif.get(), TIFFTAG_SAMPLEFORMAT, SAMPLEFORMAT_IEEEFP);
   TIFFSetField(tif.get(), TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
-  TIFFSetField(tif.get(), TIFFTAG_PHOTOMETRIC, channels == 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK);
+  TIFFSetField(tif.get(), TIFFTAG_PHOTOMETRIC,
+               channels == 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK);
   TIFFSetField(tif.get(), TIFFTAG_COMPRESSION, COMPRESSION_NONE);
   TIFFSetField(tif.get(), TIFFTAG_ROWSPERSTRIP, 16);
   for (int r = 0; r < image.rows; ++r) {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/json_file.h"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "core/common/errors.h"
 

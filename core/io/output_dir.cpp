@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/output_dir.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <fstream>
-
-#include <fmt/format.h>
 
 #include "core/common/errors.h"
 
@@ -28,15 +27,19 @@ StagedOutputDir::StagedOutputDir(fs::path final_dir) : final_(fs::absolute(final
     }
   }
   fs::create_directories(parent, ec);
-  if (ec) throw InputError("--out", "", fmt::format("cannot create '{}': {}", parent.string(), ec.message()));
+  if (ec)
+    throw InputError("--out", "",
+                     fmt::format("cannot create '{}': {}", parent.string(), ec.message()));
   for (int attempt = 0;; ++attempt) {
-    staging_ = parent / fmt::format(".{}.partial-{}-{}", final_.filename().string(), getpid(), attempt);
+    staging_ =
+        parent / fmt::format(".{}.partial-{}-{}", final_.filename().string(), getpid(), attempt);
     if (fs::create_directory(staging_, ec)) {
       std::ofstream(staging_ / kOutputMarker) << "written by ecvgrasp; safe to replace\n";
       break;
     }
     if (attempt > 100 || (ec && ec != std::errc::file_exists)) {
-      throw InputError("--out", "", fmt::format("cannot create a folder beside '{}'", final_.string()));
+      throw InputError("--out", "",
+                       fmt::format("cannot create a folder beside '{}'", final_.string()));
     }
   }
 }
@@ -52,7 +55,8 @@ void StagedOutputDir::Commit() {
   std::error_code ec;
   if (fs::exists(final_, ec)) fs::remove_all(final_, ec);
   fs::rename(staging_, final_, ec);
-  if (ec) throw WorkError(fmt::format("cannot move output into '{}': {}", final_.string(), ec.message()));
+  if (ec)
+    throw WorkError(fmt::format("cannot move output into '{}': {}", final_.string(), ec.message()));
   committed_ = true;
 }
 

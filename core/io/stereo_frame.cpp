@@ -2,6 +2,7 @@
 #include "core/io/stereo_frame.h"
 
 #include <fmt/format.h>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/common/errors.h"

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <filesystem>
-
 #include <opencv2/core.hpp>
 
 #include "core/geometry/camera.h"

@@ -2,7 +2,6 @@
 #include "render/overlay/draw_util.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "core/geometry/colour.h"

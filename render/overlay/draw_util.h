@@ -2,9 +2,8 @@
 // Small helpers shared by the layer drawers.
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 namespace ecvgrasp {
 

@@ -2,6 +2,7 @@
 #include "render/overlay/gt_layers.h"
 
 #include <fmt/format.h>
+
 #include <opencv2/imgproc.hpp>
 
 #include "render/overlay/draw_util.h"
@@ -24,7 +25,9 @@ std::vector<ReportLayer> DrawGroundTruthLayers(const StereoFrame& frame) {
   cv::applyColorMap(scaled, depth_vis, cv::COLORMAP_TURBO);
   depth_vis.setTo(cv::Scalar::all(0), ~valid);
   const long valid_px = cv::countNonZero(valid);
-  layers.push_back({"gt-depth", "Depth", "ground truth",
+  layers.push_back({"gt-depth",
+                    "Depth",
+                    "ground truth",
                     fmt::format("Left-camera z from {:.3f} m (red) to {:.3f} m (blue); black: "
                                 "nothing.",
                                 zmin, zmax),
@@ -45,7 +48,9 @@ std::vector<ReportLayer> DrawGroundTruthLayers(const StereoFrame& frame) {
                          static_cast<uchar>(col[2]));
     }
   }
-  layers.push_back({"gt-ids", "Object ids", "ground truth",
+  layers.push_back({"gt-ids",
+                    "Object ids",
+                    "ground truth",
                     "Grey: table (id 1); one colour per object (id = object index + 2); black: "
                     "nothing.",
                     ids_vis,
@@ -56,7 +61,9 @@ std::vector<ReportLayer> DrawGroundTruthLayers(const StereoFrame& frame) {
   gt.normals.convertTo(normals_vis, CV_8UC3, 127.5, 127.5);
   cv::cvtColor(normals_vis, normals_vis, cv::COLOR_RGB2BGR);
   normals_vis.setTo(cv::Scalar::all(0), ~valid);
-  layers.push_back({"gt-normals", "Normals", "ground truth",
+  layers.push_back({"gt-normals",
+                    "Normals",
+                    "ground truth",
                     "Left-camera-frame unit normals as colour: red = x (right), green = y (down), "
                     "blue = z (forward), each mapped from [-1, 1] to [0, 255].",
                     normals_vis,

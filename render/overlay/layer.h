@@ -3,11 +3,10 @@
 // image such as the disparity), with its title and feature counts.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace ecvgrasp {
 

@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "tests/testing/test_paths.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 namespace ecvgrasp::testing {
 namespace fs = std::filesystem;

@@ -7,9 +7,9 @@
 
 namespace ecvgrasp::testing {
 
-std::filesystem::path SourceDir();        // the repository root
-std::filesystem::path ScenesDir();        // <root>/scenes
-std::filesystem::path EcvgraspBinary();   // the built `ecvgrasp` executable
+std::filesystem::path SourceDir();       // the repository root
+std::filesystem::path ScenesDir();       // <root>/scenes
+std::filesystem::path EcvgraspBinary();  // the built `ecvgrasp` executable
 // A fresh empty folder for the running test (under the build tree's Testing/scratch), named
 // after the test; kept after the run so failures can be inspected.
 std::filesystem::path ScratchDir();

@@ -1,0 +1,1 @@
+ecvgrasp_test(io_test SOURCES io_test.cpp DEPS ecv_io)

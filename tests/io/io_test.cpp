@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <opencv2/core.hpp>
+
+#include "core/common/errors.h"
+#include "core/geometry/pose.h"
+#include "core/io/calib_io.h"
+#include "core/io/image_io.h"
+#include "core/io/json_file.h"
+#include "core/io/output_dir.h"
+#include "core/io/stereo_frame.h"
+#include "tests/testing/test_paths.h"
+
+namespace ecvgrasp {
+namespace {
+namespace fs = std::filesystem;
+
+void Write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Calibration, RoundTripKeepsEveryField) {
+  const fs::path dir = testing::ScratchDir();
+  StereoRig rig;
+  rig.camera.width = 640;
+  rig.camera.height = 480;
+  rig.camera.fx = rig.camera.fy = 550;
+  rig.camera.cx = 320;
+  rig.camera.cy = 240;
+  rig.baseline = 0.1;
+  rig.world_from_cam = LookAt({0, -0.6, 0.5}, {0, 0, 0});
+  rig.table_plane_in_cam = Eigen::Vector4d(0, -0.6, -0.8, 0.7);
+  WriteCalibration(dir / "calib.yml", rig);
+  const CalibrationFile c = ReadCalibration(dir / "calib.yml");
+  ASSERT_TRUE(c.rectified);
+  EXPECT_EQ(c.rig.camera, rig.camera);
+  EXPECT_DOUBLE_EQ(c.rig.baseline, 0.1);
+  ASSERT_TRUE(c.rig.world_from_cam);
+  EXPECT_TRUE(c.rig.world_from_cam->matrix().isApprox(rig.world_from_cam->matrix(), 1e-12));
+  ASSERT_TRUE(c.rig.table_plane_in_cam);
+  EXPECT_TRUE(c.rig.table_plane_in_cam->isApprox(*rig.table_plane_in_cam, 1e-12));
+}
+
+TEST(Calibration, ReadsOpenCvStereoYamlAndNamesMissingFields) {
+  const fs::path dir = testing::ScratchDir();
+  const std::string head =
+      "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+      "M1: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 500., 0., 320., 0., 500., "
+      "240., 0., 0., 1. ]\n"
+      "M2: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 500., 0., 320., 0., 500., "
+      "240., 0., 0., 1. ]\n"
+      "R: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., "
+      "0., 0., 1. ]\n"
+      "T: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d\n   data: [ -0.12, 0., 0. ]\n";
+  const std::string dist = "   rows: 1\n   cols: 5\n   dt: d\n   data: [ 0.01, 0., 0., 0., 0. ]\n";
+  Write(dir / "full.yml", head + "D1: !!opencv-matrix\n" + dist + "D2: !!opencv-matrix\n" + dist);
+  const CalibrationFile c = ReadCalibration(dir / "full.yml");
+  EXPECT_FALSE(c.rectified);
+  EXPECT_EQ(c.image_size, cv::Size(640, 480));
+  EXPECT_DOUBLE_EQ(c.T.at<double>(0), -0.12);
+
+  Write(dir / "nodist.yml", head);
+  const std::string e = ErrorOf([&] { ReadCalibration(dir / "nodist.yml"); });
+  EXPECT_NE(e.find("nodist.yml"), std::string::npos) << e;
+  EXPECT_NE(e.find("D1"), std::string::npos) << e;
+
+  Write(dir / "nok.yml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\nbaseline: 0.1\n");
+  EXPECT_NE(ErrorOf([&] { ReadCalibration(dir / "nok.yml"); }).find("K"), std::string::npos);
+  Write(dir / "nosize.yml", "%YAML:1.0\n---\nbaseline: 0.1\n");
+  EXPECT_NE(ErrorOf([&] { ReadCalibration(dir / "nosize.yml"); }).find("image_width"),
+            std::string::npos);
+  Write(dir / "garbage.yml", "{{{ not yaml");
+  EXPECT_NE(ErrorOf([&] { ReadCalibration(dir / "garbage.yml"); }).find("garbage.yml"),
+            std::string::npos);
+}
+
+TEST(Images, FloatTiffKeepsChannelOrderAndValues) {
+  const fs::path dir = testing::ScratchDir();
+  cv::Mat m(7, 5, CV_32FC3);
+  for (int r = 0; r < m.rows; ++r) {
+    for (int c = 0; c < m.cols; ++c) m.at<cv::Vec3f>(r, c) = cv::Vec3f(r, c, 0.125f * (r + c));
+  }
+  WriteFloatTiff(dir / "n.tiff", m);
+  const cv::Mat back = ReadFloatTiff(dir / "n.tiff");
+  ASSERT_EQ(back.type(), CV_32FC3);
+  EXPECT_EQ(cv::norm(back, m, cv::NORM_INF), 0.0);
+  EXPECT_EQ(back.at<cv::Vec3f>(3, 2)[0], 3.0f);  // channel 0 first in the file
+}
+
+TEST(Images, PairSizeMismatchAndEmptyImagesAreInputErrors) {
+  StereoRig rig;
+  rig.camera.width = 64;
+  rig.camera.height = 48;
+  const cv::Mat a(48, 64, CV_8UC3), b(48, 60, CV_8UC3);
+  EXPECT_NE(
+      ErrorOf([&] { CheckPairMatchesCalibration(a, b, rig, "l.png", "r.png"); }).find("r.png"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              CheckPairMatchesCalibration(cv::Mat(), a, rig, "l.png", "r.png");
+            }).find("empty"),
+            std::string::npos);
+  const fs::path dir = testing::ScratchDir();
+  Write(dir / "bad.png", "not a png");
+  EXPECT_NE(ErrorOf([&] { ReadColourImage(dir / "bad.png", "--left"); }).find("bad.png"),
+            std::string::npos);
+}
+
+TEST(Json, MalformedFileGivesItsLine) {
+  const fs::path dir = testing::ScratchDir();
+  Write(dir / "x.json", "{\n \"a\": 1,\n \"b\": ,\n}\n");
+  const std::string e = ErrorOf([&] { ReadJsonFile(dir / "x.json"); });
+  EXPECT_NE(e.find("x.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 3"), std::string::npos) << e;
+  EXPECT_NE(ErrorOf([&] { ReadJsonFile(dir / "missing.json"); }).find("missing.json"),
+            std::string::npos);
+}
+
+TEST(StagedOutput, NothingIsLeftWithoutCommitAndForeignFoldersAreKept) {
+  const fs::path dir = testing::ScratchDir();
+  {
+    StagedOutputDir staged(dir / "out");
+    Write(staged.path() / "half.txt", "x");
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0);
+  {
+    StagedOutputDir staged(dir / "out");
+    Write(staged.path() / "a.txt", "1");
+    staged.Commit();
+  }
+  EXPECT_TRUE(fs::exists(dir / "out" / "a.txt"));
+  {
+    StagedOutputDir staged(dir / "out");  // an earlier ecvgrasp output is replaced
+    Write(staged.path() / "b.txt", "2");
+    staged.Commit();
+  }
+  EXPECT_FALSE(fs::exists(dir / "out" / "a.txt"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "b.txt"));
+  fs::create_directories(dir / "mine");
+  Write(dir / "mine" / "thesis.tex", "precious");
+  EXPECT_THROW(StagedOutputDir(dir / "mine"), InputError);
+  EXPECT_TRUE(fs::exists(dir / "mine" / "thesis.tex"));
+}
+
+}  // namespace
+}  // namespace ecvgrasp
