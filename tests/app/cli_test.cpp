@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: MIT
+// End-to-end tests of the ecvgrasp executable: help, exit codes, error lines, the output
+// contract of `render`, byte-for-byte determinism, and that bad input leaves nothing behind.
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/io/calib_io.h"
+#include "core/io/image_io.h"
+#include "tests/testing/test_paths.h"
+
+namespace ecvgrasp {
+namespace {
+namespace fs = std::filesystem;
+using testing::RunEcvgrasp;
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path FirstDemoScene() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(testing::ScenesDir() / "demo")) {
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files.at(0);
+}
+
+int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(Cli, HelpListsEveryCommandAndExitsZero) {
+  const auto r = RunEcvgrasp("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* cmd : {"render", "analyze", "report", "demo"}) {
+    EXPECT_NE(r.out.find(cmd), std::string::npos) << cmd;
+  }
+  for (const char* cmd : {"render", "analyze", "report", "demo"}) {
+    const auto h = RunEcvgrasp(std::string(cmd) + " --help");
+    EXPECT_EQ(h.exit_code, 0) << cmd;
+    EXPECT_NE(h.out.find("--out"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Cli, BadUsageIsExitTwoWithOneLine) {
+  for (const char* args : {"", "frobnicate", "render", "render nosuch.json",
+                           "report --out x", "analyze --left a.png --out x"}) {
+    const auto r = RunEcvgrasp(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << args << "\n" << r.err;
+  }
+}
+
+TEST(Cli, BadOverridesAreExitTwoNamingTheOption) {
+  const fs::path out = testing::ScratchDir() / "out";
+  for (const char* set : {"render.spp=0", "render.spp=many", "render.nosuch=1", "nostage.x=1",
+                          "garbage"}) {
+    const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " + Quote(out) +
+                               " --set " + set);
+    EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << r.err;
+    const std::string name = std::string(set).substr(0, std::string(set).find('='));
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(Cli, RenderWritesTheOutputContractDeterministically) {
+  const fs::path dir = testing::ScratchDir();
+  const std::string scene = Quote(FirstDemoScene());
+  for (const char* name : {"a", "b"}) {
+    const auto r = RunEcvgrasp("render " + scene + " --out " + Quote(dir / name) +
+                               " --set render.spp=1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const fs::path a = dir / "a";
+  for (const char* f : {"left.png", "right.png", "calib.yml", "gt/depth.tiff", "gt/ids.png",
+                        "gt/normals.tiff"}) {
+    ASSERT_TRUE(fs::exists(a / f)) << f;
+    EXPECT_EQ(Slurp(a / f), Slurp(dir / "b" / f)) << f << " differs between identical runs";
+  }
+  const CalibrationFile calib = ReadCalibration(a / "calib.yml");
+  ASSERT_TRUE(calib.rectified);
+  EXPECT_TRUE(calib.rig.world_from_cam.has_value());
+  EXPECT_TRUE(calib.rig.table_plane_in_cam.has_value());
+  const cv::Mat left = cv::imread((a / "left.png").string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat ids = cv::imread((a / "gt/ids.png").string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat depth = ReadFloatTiff(a / "gt/depth.tiff");
+  const cv::Mat normals = ReadFloatTiff(a / "gt/normals.tiff");
+  EXPECT_EQ(left.type(), CV_8UC3);
+  EXPECT_EQ(left.cols, calib.rig.camera.width);
+  EXPECT_EQ(left.rows, calib.rig.camera.height);
+  EXPECT_EQ(ids.type(), CV_16UC1);
+  EXPECT_EQ(depth.type(), CV_32FC1);
+  EXPECT_EQ(normals.type(), CV_32FC3);
+  double max_id = 0;
+  cv::minMaxLoc(ids, nullptr, &max_id);
+  EXPECT_GE(max_id, 2) << "no object visible";
+
+  // Another seed changes the sensor noise.
+  const auto r = RunEcvgrasp("render " + scene + " --out " + Quote(dir / "c") +
+                             " --set render.spp=1 --seed 12345");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(Slurp(a / "left.png"), Slurp(dir / "c" / "left.png"));
+}
+
+// The malformed scene and model files of tests/data/malformed/ (listed with the field each
+// must name in cases.json): exit code 2, one line naming the file and the field, no output.
+TEST(Cli, MalformedScenesAreExitTwoNamingFileAndFieldWithNoOutput) {
+  const fs::path data = testing::SourceDir() / "tests" / "data" / "malformed";
+  const nlohmann::json cases = nlohmann::json::parse(Slurp(data / "cases.json"));
+  ASSERT_GE(cases.size(), 12u);
+  const fs::path dir = testing::ScratchDir();
+  int i = 0;
+  for (const auto& c : cases) {
+    const fs::path out = dir / ("out" + std::to_string(i++));
+    const fs::path scene = data / c.at("file").get<std::string>();
+    const auto r = RunEcvgrasp("render " + Quote(scene) + " --out " + Quote(out));
+    SCOPED_TRACE(scene.string());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << r.err;
+    const std::string named = c.value("names_file", scene.filename().string());
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.at("field").get<std::string>()), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0)
+      << "a failed run left something behind in " << dir;
+}
+
+TEST(Cli, AnalyzeRejectsBadRealPairs) {
+  const fs::path dir = testing::ScratchDir();
+  const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " +
+                             Quote(dir / "pair") + " --set render.spp=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path pair = dir / "pair";
+  cv::Mat left = cv::imread((pair / "left.png").string());
+  cv::Mat small;
+  cv::resize(left, small, cv::Size(left.cols / 2, left.rows / 2));
+  cv::imwrite((dir / "small.png").string(), small);
+  std::ofstream(dir / "empty.png") << "";
+  const std::string calib = " --calib " + Quote(pair / "calib.yml");
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"--left " + Quote(pair / "left.png") + " --right " + Quote(dir / "small.png") + calib,
+       "small.png"},
+      {"--left " + Quote(dir / "empty.png") + " --right " + Quote(pair / "right.png") + calib,
+       "empty.png"},
+      {"--left " + Quote(pair / "left.png") + " --right " + Quote(pair / "right.png") +
+           " --calib " + Quote(dir / "nosuch.yml"),
+       "nosuch.yml"},
+  };
+  for (const Case& c : cases) {
+    const auto a = RunEcvgrasp("analyze " + c.args + " --out " + Quote(dir / "out"));
+    EXPECT_EQ(a.exit_code, 2) << a.err;
+    EXPECT_EQ(Lines(a.err), 1) << a.err;
+    EXPECT_NE(a.err.find(c.expect), std::string::npos) << a.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+}
+
+TEST(Cli, ReportEscapesSceneStrings) {
+  const fs::path dir = testing::ScratchDir();
+  nlohmann::json scene = nlohmann::json::parse(Slurp(FirstDemoScene()));
+  scene["name"] = "<script>alert(1)</script>";
+  scene["category"] = "single/\"quoted\" & <b>bold</b>";
+  // Keep model paths valid from the copy's folder: point them at the library by absolute path
+  // inside a root that holds the library.
+  fs::create_directories(dir / "suite" / "objects");
+  fs::copy(testing::ScenesDir() / "objects", dir / "suite" / "objects",
+           fs::copy_options::recursive);
+  for (auto& o : scene["objects"]) {
+    if (o.contains("model") && o["model"].is_string()) {
+      std::string m = o["model"];
+      m = m.substr(m.find("objects/"));
+      o["model"] = m;
+    }
+  }
+  std::ofstream(dir / "suite" / "evil.json") << scene.dump(1);
+  const auto r = RunEcvgrasp("report " + Quote(dir / "suite" / "evil.json") + " --out " +
+                             Quote(dir / "report") + " --set render.spp=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string index = Slurp(dir / "report" / "index.html");
+  EXPECT_EQ(index.find("<script>alert"), std::string::npos);
+  EXPECT_NE(index.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+  EXPECT_EQ(index.find("<b>bold</b>"), std::string::npos);
+  bool found_page = false;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "report" / "scenes")) {
+    if (e.path().filename() != "index.html") continue;
+    found_page = true;
+    const std::string page = Slurp(e.path());
+    EXPECT_EQ(page.find("<script>alert"), std::string::npos);
+    EXPECT_NE(page.find("&lt;script&gt;"), std::string::npos);
+  }
+  EXPECT_TRUE(found_page);
+  EXPECT_NE(r.out.find("index.html"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ecvgrasp
