@@ -14,6 +14,7 @@ struct RenderOptions {
   bool shadows = true;        // shadow rays towards every light
   bool noise = true;          // apply the scene's sensor-noise model
   int threads = 0;            // 0 = all cores
+  double exposure = 1.0;      // linear gain from scene irradiance to sensor level (1 = white)
 
   template <class V>
   void Visit(V&& v) {
@@ -21,6 +22,7 @@ struct RenderOptions {
     v("shadows", shadows, "cast shadow rays");
     v("noise", noise, "apply the scene's sensor noise");
     v("threads", threads, "worker threads, 0 = all cores");
+    v("exposure", exposure, "linear gain from irradiance to sensor level, > 0");
   }
   void Check() const;  // throws InputError naming the field
 };

@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+ecvgrasp_test(render_embree_test SOURCES stereo_renderer_test.cpp render_test_scenes.cpp
+              DEPS ecv_render_embree)
