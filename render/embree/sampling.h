@@ -38,16 +38,22 @@ inline float Uniform01(std::uint64_t pixel_key, RandomStream stream, std::uint64
   return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);
 }
 
-// Two independent standard normal numbers (Box-Muller) for (pixel, stream, index).
+// Two independent standard normal numbers for (pixel, stream, index): Marsaglia's polar
+// method (no trigonometry); the rejected pairs use further counters of the same index.
 inline void StandardNormalPair(std::uint64_t pixel_key, RandomStream stream, std::uint64_t index,
                                float& g0, float& g1) {
-  // (0, 1]: never log(0).
-  const float u1 = 1.0f - Uniform01(pixel_key, stream, 2 * index);
-  const float u2 = Uniform01(pixel_key, stream, 2 * index + 1);
-  const float radius = std::sqrt(-2.0f * std::log(u1));
-  const float angle = 6.28318530717958647692f * u2;
-  g0 = radius * std::cos(angle);
-  g1 = radius * std::sin(angle);
+  const std::uint64_t base = index << 8;
+  for (std::uint64_t attempt = 0; attempt < 128; ++attempt) {
+    const float x = 2.0f * Uniform01(pixel_key, stream, base + 2 * attempt) - 1.0f;
+    const float y = 2.0f * Uniform01(pixel_key, stream, base + 2 * attempt + 1) - 1.0f;
+    const float s = x * x + y * y;
+    if (s >= 1.0f || s == 0.0f) continue;
+    const float f = std::sqrt(-2.0f * std::log(s) / s);
+    g0 = x * f;
+    g1 = y * f;
+    return;
+  }
+  g0 = g1 = 0.0f;  // 128 rejections in a row: probability 0.215^128, i.e. never
 }
 
 }  // namespace ecvgrasp::internal

@@ -4,6 +4,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <xmmintrin.h>
 
 #include <algorithm>
 #include <array>
@@ -52,8 +53,12 @@ struct CamMesh {
   std::vector<Eigen::Vector3f> normals;   // unit, left camera frame; empty = flat shading
   std::vector<Eigen::Vector2f> uvs;       // empty = no texture coordinates
   std::vector<Eigen::Vector3i> triangles;
+  std::vector<Eigen::Vector3f> face_normals;  // unit, from the winding (counter-clockwise)
   const Material* material = nullptr;
   std::uint16_t gt_id = kGroundTruthNothing;
+  // Blinn-Phong highlights below 1e-4 of the diffuse term are skipped: cos(half) at which
+  // cos^shininess falls below it.
+  float highlight_cutoff = 0.0f;
 };
 
 struct CamLight {
@@ -119,6 +124,16 @@ CamMesh ToCameraFrame(const Scene& scene, const MeshPart& part,
   }
   out.uvs = mesh.uvs;
   out.triangles = mesh.triangles;
+  out.face_normals.reserve(mesh.triangles.size());
+  for (const Eigen::Vector3i& t : out.triangles) {
+    const Eigen::Vector3f& v0 = out.vertices[t[0]];
+    const Eigen::Vector3f n = (out.vertices[t[1]] - v0).cross(out.vertices[t[2]] - v0);
+    const float len = n.norm();
+    // Degenerate triangles are never hit; any unit vector keeps the arithmetic finite.
+    out.face_normals.push_back(len > 0.0f ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ());
+  }
+  const float shininess = std::max(1.0f, part.material.shininess);
+  out.highlight_cutoff = std::pow(1e-4f, 1.0f / shininess);
   return out;
 }
 
@@ -179,6 +194,10 @@ Eigen::Vector3f SampleTexture(const cv::Mat& texture, Eigen::Vector2f uv) {
   return out;
 }
 
+// Rays are traced in SIMD packets of 8: neighbouring samples of one row are coherent, and
+// Embree traverses a packet (AVX2/AVX-512) much faster than 8 single rays.
+constexpr int kLanes = 8;
+
 class Tracer {
  public:
   Tracer(const Scene& scene, const RenderOptions& options);
@@ -187,15 +206,20 @@ class Tracer {
   void RenderRow(int row, StereoFrame& frame) const;
 
  private:
-  bool Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, RTCRayHit& hit) const;
-  bool Occluded(const Eigen::Vector3f& origin, const Eigen::Vector3f& to_target, float tfar) const;
-  SurfacePoint Evaluate(const RTCRayHit& hit, const Eigen::Vector3f& origin,
-                        const Eigen::Vector3f& dir) const;
-  Eigen::Vector3f Shade(const SurfacePoint& sp, const Eigen::Vector3f& eye, std::uint64_t pixel_key,
-                        int sample) const;
-  Eigen::Vector3f RenderPixel(int eye, int col, int row) const;
-  void GroundTruthPixel(int col, int row, StereoFrame& frame) const;
-  // Sub-pixel offset in [-0.5, 0.5)^2 of sample k of n (stratified, jittered).
+  // Traces samples [first, first + count) of one eye's row, count <= kLanes; sample s is
+  // sample s % spp of column s / spp. Adds each sample's radiance to sums[column].
+  void TraceSamples(int eye, int row, int first, int count, const std::uint64_t* keys,
+                    Eigen::Vector3f* sums) const;
+  // Ground truth of columns [first, first + count) of a row, count <= kLanes.
+  void GroundTruthColumns(int row, int first, int count, StereoFrame& frame) const;
+  SurfacePoint Evaluate(const RTCRayHit8& packet, int lane, bool need_albedo) const;
+  // Radiance a light adds at `sp` if nothing blocks it (zero when it is behind the surface)
+  // and the shadow ray that decides whether it does (origin + t * dir, t in (0, tfar)).
+  Eigen::Vector3f LightContribution(const SurfacePoint& sp, const Eigen::Vector3f& to_eye,
+                                    size_t light_index, std::uint64_t pixel_key, int sample,
+                                    Eigen::Vector3f& shadow_origin, Eigen::Vector3f& shadow_dir,
+                                    float& shadow_tfar) const;
+  // Sub-pixel offset in [-0.5, 0.5)^2 of sample k (stratified, jittered).
   Eigen::Vector2f SampleOffset(std::uint64_t pixel_key, int k) const;
 
   const Scene& scene_;
@@ -266,63 +290,19 @@ Tracer::Tracer(const Scene& scene, const RenderOptions& options)
   if (side * side == options.samples_per_pixel) strata_side_ = side;
 }
 
-bool Tracer::Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
-                       RTCRayHit& hit) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  hit.ray.org_x = origin.x();
-  hit.ray.org_y = origin.y();
-  hit.ray.org_z = origin.z();
-  hit.ray.dir_x = dir.x();
-  hit.ray.dir_y = dir.y();
-  hit.ray.dir_z = dir.z();
-  hit.ray.tnear = 0.0f;
-  hit.ray.tfar = std::numeric_limits<float>::infinity();
-  hit.ray.time = 0.0f;
-  hit.ray.mask = 0xFFFFFFFFu;
-  hit.ray.id = 0;
-  hit.ray.flags = 0;
-  hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  hit.hit.primID = RTC_INVALID_GEOMETRY_ID;
-  hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(rtc_scene_.get(), &context, &hit);
-  return hit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-}
-
-bool Tracer::Occluded(const Eigen::Vector3f& origin, const Eigen::Vector3f& to_target,
-                      float tfar) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRay ray;
-  ray.org_x = origin.x();
-  ray.org_y = origin.y();
-  ray.org_z = origin.z();
-  ray.dir_x = to_target.x();
-  ray.dir_y = to_target.y();
-  ray.dir_z = to_target.z();
-  ray.tnear = 0.0f;
-  ray.tfar = tfar;
-  ray.time = 0.0f;
-  ray.mask = 0xFFFFFFFFu;
-  ray.id = 0;
-  ray.flags = 0;
-  rtcOccluded1(rtc_scene_.get(), &context, &ray);
-  // Embree sets tfar to -inf when something blocks the ray.
-  return ray.tfar < 0.0f;
-}
-
-SurfacePoint Tracer::Evaluate(const RTCRayHit& hit, const Eigen::Vector3f& origin,
-                              const Eigen::Vector3f& dir) const {
-  const CamMesh& mesh = meshes_[hit.hit.geomID];
-  const Eigen::Vector3i& tri = mesh.triangles[hit.hit.primID];
-  const float b1 = hit.hit.u, b2 = hit.hit.v, b0 = 1.0f - b1 - b2;
+SurfacePoint Tracer::Evaluate(const RTCRayHit8& packet, int lane, bool need_albedo) const {
+  const CamMesh& mesh = meshes_[packet.hit.geomID[lane]];
+  const unsigned prim = packet.hit.primID[lane];
+  const Eigen::Vector3i& tri = mesh.triangles[prim];
+  const float b1 = packet.hit.u[lane], b2 = packet.hit.v[lane], b0 = 1.0f - b1 - b2;
+  const Eigen::Vector3f origin(packet.ray.org_x[lane], packet.ray.org_y[lane],
+                               packet.ray.org_z[lane]);
+  const Eigen::Vector3f dir(packet.ray.dir_x[lane], packet.ray.dir_y[lane], packet.ray.dir_z[lane]);
   SurfacePoint sp;
   sp.mesh = &mesh;
-  sp.position = origin + hit.ray.tfar * dir;
+  sp.position = origin + packet.ray.tfar[lane] * dir;
 
-  const Eigen::Vector3f& v0 = mesh.vertices[tri[0]];
-  const Eigen::Vector3f winding_normal =
-      (mesh.vertices[tri[1]] - v0).cross(mesh.vertices[tri[2]] - v0).normalized();
+  const Eigen::Vector3f& winding_normal = mesh.face_normals[prim];
   // Which side of the surface the viewer is on; shading normals follow the same flip.
   const float side = winding_normal.dot(dir) > 0.0f ? -1.0f : 1.0f;
   sp.geometric_normal = side * winding_normal;
@@ -335,6 +315,7 @@ SurfacePoint Tracer::Evaluate(const RTCRayHit& hit, const Eigen::Vector3f& origi
     const float len = n.norm();
     if (len > 1e-6f) sp.shading_normal = side * (n / len);
   }
+  if (!need_albedo) return sp;
 
   const Material& material = *mesh.material;
   if (material.texture && !material.texture->empty()) {
@@ -347,61 +328,67 @@ SurfacePoint Tracer::Evaluate(const RTCRayHit& hit, const Eigen::Vector3f& origi
   return sp;
 }
 
-Eigen::Vector3f Tracer::Shade(const SurfacePoint& sp, const Eigen::Vector3f& eye,
-                              std::uint64_t pixel_key, int sample) const {
-  Eigen::Vector3f radiance = sp.albedo * static_cast<float>(scene_.ambient);
-  const Eigen::Vector3f to_eye = (eye - sp.position).normalized();
-  const Material& material = *sp.mesh->material;
-  // Shadow rays start slightly off the surface so they do not hit it again; 50 um plus a
-  // relative part covers float rounding at table-top distances.
-  const float offset = 5e-5f + 2e-5f * sp.position.norm();
-  const Eigen::Vector3f shadow_origin = sp.position + offset * sp.geometric_normal;
+Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::Vector3f& to_eye,
+                                          size_t light_index, std::uint64_t pixel_key, int sample,
+                                          Eigen::Vector3f& shadow_origin,
+                                          Eigen::Vector3f& shadow_dir, float& shadow_tfar) const {
+  const CamLight& light = lights_[light_index];
+  Eigen::Vector3f to_light;
+  float irradiance;
+  if (light.is_point) {
+    const Eigen::Vector3f delta = light.position - sp.position;
+    const float dist2 = delta.squaredNorm();
+    to_light = delta / std::sqrt(dist2);
+    irradiance = light.intensity / dist2;  // 1/r^2 relative to 1 m
+  } else {
+    to_light = light.to_light;
+    irradiance = light.intensity;
+  }
+  const float cos_geometric = sp.geometric_normal.dot(to_light);
+  const float cos_shading = sp.shading_normal.dot(to_light);
+  if (cos_geometric <= 0.0f || cos_shading <= 0.0f) return Eigen::Vector3f::Zero();
 
-  for (size_t li = 0; li < lights_.size(); ++li) {
-    const CamLight& light = lights_[li];
-    Eigen::Vector3f to_light;
-    float irradiance;
-    Eigen::Vector3f shadow_dir;
-    float shadow_tfar;
-    if (light.is_point) {
-      const Eigen::Vector3f delta = light.position - sp.position;
-      const float dist2 = delta.squaredNorm();
-      to_light = delta / std::sqrt(dist2);
-      irradiance = light.intensity / dist2;  // 1/r^2 relative to 1 m
-      Eigen::Vector3f target = light.position;
-      if (light.radius > 0.0f && options_.shadows) {
-        // A point on the light's disc facing the surface: soft shadow edges.
-        const Eigen::Vector3f a = to_light.unitOrthogonal();
-        const Eigen::Vector3f b = to_light.cross(a);
-        const std::uint64_t index = static_cast<std::uint64_t>(sample) * 64 + 2 * li;
-        const float r =
-            light.radius * std::sqrt(Uniform01(pixel_key, RandomStream::kLightDisc, index));
-        const float phi =
-            6.28318530717958647692f * Uniform01(pixel_key, RandomStream::kLightDisc, index + 1);
-        target += r * (std::cos(phi) * a + std::sin(phi) * b);
+  // Shadow rays start slightly off the surface so they do not hit it again: 50 um plus a
+  // part relative to the distance covers float rounding at table-top distances.
+  const float offset = 5e-5f + 2e-5f * sp.position.norm();
+  shadow_origin = sp.position + offset * sp.geometric_normal;
+  if (light.is_point) {
+    Eigen::Vector3f target = light.position;
+    if (light.radius > 0.0f) {
+      // A point on the light's disc facing the surface (rejection sampling of the unit
+      // square, no trigonometry): soft shadow edges, one shadow ray per sample.
+      const Eigen::Vector3f a = to_light.unitOrthogonal();
+      const Eigen::Vector3f b = to_light.cross(a);
+      const std::uint64_t base = ((static_cast<std::uint64_t>(sample) << 16) + light_index) << 8;
+      for (std::uint64_t attempt = 0; attempt < 64; ++attempt) {
+        const float x =
+            2.0f * Uniform01(pixel_key, RandomStream::kLightDisc, base + 2 * attempt) - 1;
+        const float y =
+            2.0f * Uniform01(pixel_key, RandomStream::kLightDisc, base + 2 * attempt + 1) - 1;
+        if (x * x + y * y > 1.0f) continue;
+        target += light.radius * (x * a + y * b);
+        break;
       }
-      shadow_dir = target - shadow_origin;
-      shadow_tfar = 1.0f - 1e-4f;
-    } else {
-      to_light = light.to_light;
-      irradiance = light.intensity;
-      shadow_dir = to_light;
-      shadow_tfar = std::numeric_limits<float>::infinity();
     }
-    const float cos_geometric = sp.geometric_normal.dot(to_light);
-    const float cos_shading = sp.shading_normal.dot(to_light);
-    if (cos_geometric <= 0.0f || cos_shading <= 0.0f) continue;  // light behind the surface
-    if (options_.shadows && Occluded(shadow_origin, shadow_dir, shadow_tfar)) continue;
-    const float diffuse = irradiance * cos_shading;
-    radiance += diffuse * sp.albedo;
-    if (material.specular > 0.0f) {
-      const Eigen::Vector3f half = (to_light + to_eye).normalized();
-      const float cos_half = std::max(0.0f, sp.shading_normal.dot(half));
-      const float highlight = material.specular * std::pow(cos_half, material.shininess) * diffuse;
-      radiance += Eigen::Vector3f::Constant(highlight);
+    shadow_dir = target - shadow_origin;
+    shadow_tfar = 1.0f - 1e-4f;
+  } else {
+    shadow_dir = to_light;
+    shadow_tfar = std::numeric_limits<float>::infinity();
+  }
+
+  const float diffuse = irradiance * cos_shading;
+  Eigen::Vector3f contribution = diffuse * sp.albedo;
+  const Material& material = *sp.mesh->material;
+  if (material.specular > 0.0f) {
+    const Eigen::Vector3f half = (to_light + to_eye).normalized();
+    const float cos_half = sp.shading_normal.dot(half);
+    // pow() only where the highlight is visible at all (it costs more than a shadow ray).
+    if (cos_half > sp.mesh->highlight_cutoff) {
+      contribution.array() += material.specular * std::pow(cos_half, material.shininess) * diffuse;
     }
   }
-  return radiance;
+  return contribution;
 }
 
 Eigen::Vector2f Tracer::SampleOffset(std::uint64_t pixel_key, int k) const {
@@ -425,71 +412,177 @@ Eigen::Vector2f Tracer::SampleOffset(std::uint64_t pixel_key, int k) const {
           (static_cast<float>(row_stratum) + jy) * inv - 0.5f};
 }
 
-Eigen::Vector3f Tracer::RenderPixel(int eye, int col, int row) const {
-  const std::uint64_t pixel_index = static_cast<std::uint64_t>(row) * camera_.width + col;
-  const std::uint64_t key = internal::PixelKey(scene_.seed, eye, pixel_index);
+// Fills lane i of a packet with a ray from `origin` along `dir` (unnormalised), t in [0, inf).
+void SetRay(RTCRay8& ray, int i, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
+            float tfar) {
+  ray.org_x[i] = origin.x();
+  ray.org_y[i] = origin.y();
+  ray.org_z[i] = origin.z();
+  ray.dir_x[i] = dir.x();
+  ray.dir_y[i] = dir.y();
+  ray.dir_z[i] = dir.z();
+  ray.tnear[i] = 0.0f;
+  ray.tfar[i] = tfar;
+  ray.time[i] = 0.0f;
+  ray.mask[i] = 0xFFFFFFFFu;
+  ray.id[i] = static_cast<unsigned>(i);
+  ray.flags[i] = 0;
+}
+
+void ClearHits(RTCHit8& hit) {
+  for (int i = 0; i < kLanes; ++i) {
+    hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uint64_t* keys,
+                          Eigen::Vector3f* sums) const {
+  const int spp = options_.samples_per_pixel;
   const Eigen::Vector3f origin(eye == kRightEye ? baseline_ : 0.0f, 0.0f, 0.0f);
   const float inv_fx = static_cast<float>(1.0 / camera_.fx);
   const float inv_fy = static_cast<float>(1.0 / camera_.fy);
-  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-  const int n = options_.samples_per_pixel;
-  for (int k = 0; k < n; ++k) {
-    const Eigen::Vector2f offset = SampleOffset(key, k);
+  const float cx = static_cast<float>(camera_.cx), cy = static_cast<float>(camera_.cy);
+
+  alignas(32) int valid[kLanes];
+  RTCRayHit8 packet;
+  int cols[kLanes], samples[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    valid[i] = i < count ? -1 : 0;
+    const int s = first + std::min(i, count - 1);
+    cols[i] = s / spp;
+    samples[i] = s % spp;
+    const Eigen::Vector2f offset = SampleOffset(keys[cols[i]], samples[i]);
     // The right camera's image coordinates are those of its own pinhole at +baseline.
-    const float u = static_cast<float>(col) + offset.x();
+    const float u = static_cast<float>(cols[i]) + offset.x();
     const float v = static_cast<float>(row) + offset.y();
-    const Eigen::Vector3f dir((u - static_cast<float>(camera_.cx)) * inv_fx,
-                              (v - static_cast<float>(camera_.cy)) * inv_fy, 1.0f);
-    RTCRayHit hit;
-    if (!Intersect(origin, dir, hit)) {
-      sum += scene_.background;
+    SetRay(packet.ray, i, origin, Eigen::Vector3f((u - cx) * inv_fx, (v - cy) * inv_fy, 1.0f),
+           std::numeric_limits<float>::infinity());
+  }
+  ClearHits(packet.hit);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect8(valid, rtc_scene_.get(), &context, &packet);
+
+  std::array<SurfacePoint, kLanes> points;
+  std::array<Eigen::Vector3f, kLanes> radiance;
+  std::array<Eigen::Vector3f, kLanes> to_eye;
+  std::array<bool, kLanes> hit{};
+  for (int i = 0; i < count; ++i) {
+    hit[i] = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (!hit[i]) {
+      radiance[i] = scene_.background;
       continue;
     }
-    sum += Shade(Evaluate(hit, origin, dir), origin, key, k);
+    points[i] = Evaluate(packet, i, true);
+    radiance[i] = points[i].albedo * static_cast<float>(scene_.ambient);
+    to_eye[i] = (origin - points[i].position).normalized();
   }
-  return sum / static_cast<float>(n);
+
+  for (size_t li = 0; li < lights_.size(); ++li) {
+    alignas(32) int shadow_valid[kLanes];
+    RTCRay8 shadow;
+    std::array<Eigen::Vector3f, kLanes> contribution;
+    bool any = false;
+    for (int i = 0; i < kLanes; ++i) {
+      shadow_valid[i] = 0;
+      Eigen::Vector3f shadow_origin = origin, shadow_dir = Eigen::Vector3f::UnitZ();
+      float tfar = 0.0f;
+      if (i < count && hit[i]) {
+        contribution[i] = LightContribution(points[i], to_eye[i], li, keys[cols[i]], samples[i],
+                                            shadow_origin, shadow_dir, tfar);
+        if (tfar > 0.0f) {
+          if (options_.shadows) {
+            shadow_valid[i] = -1;
+            any = true;
+          } else {
+            radiance[i] += contribution[i];
+          }
+        }
+      }
+      SetRay(shadow, i, shadow_origin, shadow_dir, tfar);
+    }
+    if (!any) continue;
+    RTCIntersectContext shadow_context;
+    rtcInitIntersectContext(&shadow_context);
+    shadow_context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcOccluded8(shadow_valid, rtc_scene_.get(), &shadow_context, &shadow);
+    for (int i = 0; i < count; ++i) {
+      // Embree sets tfar to -inf where something blocks the ray.
+      if (shadow_valid[i] && shadow.tfar[i] >= 0.0f) radiance[i] += contribution[i];
+    }
+  }
+  for (int i = 0; i < count; ++i) sums[cols[i]] += radiance[i];
 }
 
-void Tracer::GroundTruthPixel(int col, int row, StereoFrame& frame) const {
-  const Eigen::Vector3f origin = Eigen::Vector3f::Zero();
-  // Double precision ray set-up: ground truth must hold to 0.1 mm.
-  const Eigen::Vector3d dir_d = camera_.RayZ1(col, row);
-  const Eigen::Vector3f dir = dir_d.cast<float>();
-  RTCRayHit hit;
-  float depth = 0.0f;
-  std::uint16_t id = kGroundTruthNothing;
-  cv::Vec3f normal(0, 0, 0);
-  if (Intersect(origin, dir, hit)) {
-    const SurfacePoint sp = Evaluate(hit, origin, dir);
-    depth = hit.ray.tfar;  // the ray's direction has z = 1: t is the z-depth
-    id = sp.mesh->gt_id;
+void Tracer::GroundTruthColumns(int row, int first, int count, StereoFrame& frame) const {
+  alignas(32) int valid[kLanes];
+  RTCRayHit8 packet;
+  for (int i = 0; i < kLanes; ++i) {
+    valid[i] = i < count ? -1 : 0;
+    const int col = first + std::min(i, count - 1);
+    // Double precision ray set-up: ground truth must hold to 0.1 mm.
+    SetRay(packet.ray, i, Eigen::Vector3f::Zero(), camera_.RayZ1(col, row).cast<float>(),
+           std::numeric_limits<float>::infinity());
+  }
+  ClearHits(packet.hit);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect8(valid, rtc_scene_.get(), &context, &packet);
+
+  float* depth = frame.gt.depth.ptr<float>(row);
+  std::uint16_t* ids = frame.gt.ids.ptr<std::uint16_t>(row);
+  cv::Vec3f* normals = frame.gt.normals.ptr<cv::Vec3f>(row);
+  for (int i = 0; i < count; ++i) {
+    const int col = first + i;
+    if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+      depth[col] = 0.0f;
+      ids[col] = kGroundTruthNothing;
+      normals[col] = cv::Vec3f(0, 0, 0);
+      continue;
+    }
+    const SurfacePoint sp = Evaluate(packet, i, false);
+    depth[col] = packet.ray.tfar[i];  // the ray's direction has z = 1: t is the z-depth
+    ids[col] = sp.mesh->gt_id;
     // The smooth normal where the mesh gives one and it faces the camera, else the face's.
+    const Eigen::Vector3f dir(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
     Eigen::Vector3f n = sp.shading_normal;
     if (n.dot(dir) >= 0.0f) n = sp.geometric_normal;
-    normal = cv::Vec3f(n.x(), n.y(), n.z());
+    normals[col] = cv::Vec3f(n.x(), n.y(), n.z());
   }
-  frame.gt.depth.at<float>(row, col) = depth;
-  frame.gt.ids.at<std::uint16_t>(row, col) = id;
-  frame.gt.normals.at<cv::Vec3f>(row, col) = normal;
 }
 
 void Tracer::RenderRow(int row, StereoFrame& frame) const {
+  const int width = camera_.width;
+  const int spp = options_.samples_per_pixel;
   const float exposure = static_cast<float>(options_.exposure);
   const float sigma2 = static_cast<float>(scene_.noise.sigma * scene_.noise.sigma);
   const float shot_gain = static_cast<float>(std::max(0.0, scene_.noise.shot_gain));
   const bool noise = options_.noise && (sigma2 > 0.0f || shot_gain > 0.0f);
+  std::vector<std::uint64_t> keys(width);
+  std::vector<Eigen::Vector3f> sums(width);
   for (int eye = kLeftEye; eye <= kRightEye; ++eye) {
+    for (int col = 0; col < width; ++col) {
+      keys[col] =
+          internal::PixelKey(scene_.seed, eye, static_cast<std::uint64_t>(row) * width + col);
+      sums[col].setZero();
+    }
+    const int total = width * spp;
+    for (int first = 0; first < total; first += kLanes) {
+      TraceSamples(eye, row, first, std::min(kLanes, total - first), keys.data(), sums.data());
+    }
     cv::Vec3b* out = (eye == kLeftEye ? frame.left : frame.right).ptr<cv::Vec3b>(row);
-    for (int col = 0; col < camera_.width; ++col) {
-      const Eigen::Vector3f linear = RenderPixel(eye, col, row);
+    for (int col = 0; col < width; ++col) {
+      const Eigen::Vector3f linear = sums[col] / static_cast<float>(spp);
       std::array<float, 3> level;
       for (int ch = 0; ch < 3; ++ch) level[ch] = srgb_(ToneShoulder(exposure * linear[ch]));
       if (noise) {
-        const std::uint64_t pixel_index = static_cast<std::uint64_t>(row) * camera_.width + col;
-        const std::uint64_t key = internal::PixelKey(scene_.seed, eye, pixel_index);
         std::array<float, 4> g;
-        internal::StandardNormalPair(key, RandomStream::kSensorNoise, 0, g[0], g[1]);
-        internal::StandardNormalPair(key, RandomStream::kSensorNoise, 1, g[2], g[3]);
+        internal::StandardNormalPair(keys[col], RandomStream::kSensorNoise, 0, g[0], g[1]);
+        internal::StandardNormalPair(keys[col], RandomStream::kSensorNoise, 1, g[2], g[3]);
         for (int ch = 0; ch < 3; ++ch) {
           level[ch] += std::sqrt(sigma2 + shot_gain * level[ch]) * g[ch];
         }
@@ -500,7 +593,9 @@ void Tracer::RenderRow(int row, StereoFrame& frame) const {
       }
     }
   }
-  for (int col = 0; col < camera_.width; ++col) GroundTruthPixel(col, row, frame);
+  for (int first = 0; first < width; first += kLanes) {
+    GroundTruthColumns(row, first, std::min(kLanes, width - first), frame);
+  }
 }
 
 }  // namespace
@@ -530,7 +625,12 @@ StereoFrame RenderStereo(const Scene& scene, const RenderOptions& options) {
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, camera.height, 2),
                       [&](const tbb::blocked_range<int>& rows) {
+                        // Embree asks for flush-to-zero and denormals-are-zero (denormal
+                        // arithmetic is very slow); restored for whatever else runs here.
+                        const unsigned csr = _mm_getcsr();
+                        _mm_setcsr(csr | 0x8040u);
                         for (int r = rows.begin(); r != rows.end(); ++r) tracer.RenderRow(r, frame);
+                        _mm_setcsr(csr);
                       });
   });
   return frame;
