@@ -115,6 +115,8 @@ TEST(RenderProjection, KnownPointProjectsToExpectedPixelAndDisparity) {
   const cv::Point centre = Pixel(expected_left);
   EXPECT_EQ(frame.gt.ids.at<std::uint16_t>(centre), GroundTruthObjectId(0));
   EXPECT_NEAR(frame.gt.depth.at<float>(centre), p_in_cam.z(), 1e-4);
+  // The square's own +z points away from the camera: ground truth turns it to face the camera.
+  EXPECT_GT(NormalAt(frame, centre).dot(-Eigen::Vector3d::UnitZ()), 0.99999);
   EXPECT_EQ(frame.gt.ids.at<std::uint16_t>(0, 0), kGroundTruthNothing);
 }
 
