@@ -1,2 +1,2 @@
-ecvgrasp_library(
-    ecv_common SOURCES errors.cpp options.cpp DEPS fmt::fmt nlohmann_json::nlohmann_json)
+ecvgrasp_library(ecv_common SOURCES errors.cpp options.cpp
+                 DEPS fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,2 +1,2 @@
-ecvgrasp_library(
-    ecv_geometry SOURCES camera.cpp colour.cpp plane.cpp pose.cpp DEPS ecv_common Eigen3::Eigen)
+ecvgrasp_library(ecv_geometry SOURCES camera.cpp colour.cpp plane.cpp pose.cpp
+                 DEPS ecv_common Eigen3::Eigen)
