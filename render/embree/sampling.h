@@ -31,10 +31,11 @@ inline std::uint64_t PixelKey(int seed, int eye, std::uint64_t pixel_index) {
                pixel_index);
 }
 
-// Uniform in [0, 1) for (pixel, stream, index): 24 bits, exact in float.
+// Uniform in [0, 1) for (pixel, stream, index): 24 bits, exact in float. The pixel key is
+// already well mixed, so one more mix of key + an odd multiple of (stream, index) suffices.
 inline float Uniform01(std::uint64_t pixel_key, RandomStream stream, std::uint64_t index) {
-  const std::uint64_t h =
-      Mix64(pixel_key ^ Mix64((static_cast<std::uint64_t>(stream) << 56) ^ index));
+  const std::uint64_t counter = (static_cast<std::uint64_t>(stream) << 56) ^ index;
+  const std::uint64_t h = Mix64(pixel_key + counter * 0xD1B54A32D192ED03ull);
   return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);
 }
 

@@ -52,6 +52,7 @@ struct CamMesh {
   std::vector<Eigen::Vector3f> vertices;  // m, left camera frame
   std::vector<Eigen::Vector3f> normals;   // unit, left camera frame; empty = flat shading
   std::vector<Eigen::Vector2f> uvs;       // empty = no texture coordinates
+  std::vector<Eigen::Vector3f> colours;   // per-vertex linear RGB albedo; empty = material's
   std::vector<Eigen::Vector3i> triangles;
   std::vector<Eigen::Vector3f> face_normals;  // unit, from the winding (counter-clockwise)
   const Material* material = nullptr;
@@ -98,6 +99,9 @@ CamMesh ToCameraFrame(const Scene& scene, const MeshPart& part,
   if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.vertices.size()) {
     ThrowMeshError(scene, field + "/uvs", "needs one texture coordinate per vertex or none");
   }
+  if (!mesh.colours.empty() && mesh.colours.size() != mesh.vertices.size()) {
+    ThrowMeshError(scene, field + "/colours", "needs one colour per vertex or none");
+  }
   for (const Eigen::Vector3i& t : mesh.triangles) {
     if ((t.array() < 0).any() || (t.array() >= n).any()) {
       ThrowMeshError(scene, field + "/triangles", "vertex index out of range");
@@ -123,6 +127,7 @@ CamMesh ToCameraFrame(const Scene& scene, const MeshPart& part,
                                   : Eigen::Vector3f::Zero());
   }
   out.uvs = mesh.uvs;
+  out.colours = mesh.colours;
   out.triangles = mesh.triangles;
   out.face_normals.reserve(mesh.triangles.size());
   for (const Eigen::Vector3i& t : out.triangles) {
@@ -322,6 +327,8 @@ SurfacePoint Tracer::Evaluate(const RTCRayHit8& packet, int lane, bool need_albe
     const Eigen::Vector2f uv =
         b0 * mesh.uvs[tri[0]] + b1 * mesh.uvs[tri[1]] + b2 * mesh.uvs[tri[2]];
     sp.albedo = SampleTexture(*material.texture, uv);
+  } else if (!mesh.colours.empty()) {
+    sp.albedo = b0 * mesh.colours[tri[0]] + b1 * mesh.colours[tri[1]] + b2 * mesh.colours[tri[2]];
   } else {
     sp.albedo = material.albedo;
   }

@@ -292,6 +292,55 @@ TEST(RenderStereoGeometry, FrontoParallelPlaneShiftsByTheDisparity) {
   }
 }
 
+// Unlit (ambient 1) quads facing the camera: the rendered colour is the albedo itself, so
+// texture orientation and vertex-colour interpolation can be read off the image.
+TEST(RenderAppearance, TextureOriginIsTopLeftAndVertexColoursInterpolate) {
+  Scene scene;
+  scene.rig.camera = PinholeCamera{160, 120, 150, 150, 79.5, 59.5};
+  scene.rig.world_from_cam = Eigen::Isometry3d::Identity();
+  scene.ambient = 1.0;
+  scene.background = Eigen::Vector3f::Zero();
+  auto texture = std::make_shared<cv::Mat>(2, 2, CV_32FC3);
+  texture->at<cv::Vec3f>(0, 0) = {0.5f, 0.0f, 0.0f};  // top-left: red
+  texture->at<cv::Vec3f>(0, 1) = {0.0f, 0.5f, 0.0f};  // top-right: green
+  texture->at<cv::Vec3f>(1, 0) = {0.0f, 0.0f, 0.5f};  // bottom-left: blue
+  texture->at<cv::Vec3f>(1, 1) = {0.5f, 0.5f, 0.5f};
+  Material textured;
+  textured.texture = texture;
+  textured.specular = 0;
+  // Turned half a turn about x: the rectangle's +y (the texture's top) is up in the image.
+  const Eigen::Isometry3d facing_camera(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  AddObject(scene, "label", MakeRectangle(0.2, 0.2), textured,
+            Eigen::Translation3d(-0.11, 0, 0.5) * facing_camera);
+  TriangleMesh coloured = MakeRectangle(0.2, 0.2);
+  coloured.colours = {
+      {0.6f, 0.0f, 0.0f}, {0.0f, 0.6f, 0.0f}, {0.0f, 0.0f, 0.6f}, {0.2f, 0.2f, 0.2f}};
+  Material by_vertex;
+  by_vertex.albedo = {0.9f, 0.9f, 0.9f};  // must not show: vertex colours take precedence
+  by_vertex.specular = 0;
+  AddObject(scene, "painted", std::move(coloured), by_vertex,
+            Eigen::Translation3d(0.11, 0, 0.5) * facing_camera);
+  RenderOptions options = NoNoise();
+  options.samples_per_pixel = 16;  // the mean of the samples is the value at the pixel centre
+  const StereoFrame frame = RenderStereo(scene, options);
+
+  auto colour_at = [&](const Eigen::Vector3d& p_in_cam) {
+    const cv::Vec3b bgr = frame.left.at<cv::Vec3b>(Pixel(scene.rig.camera.Project(p_in_cam)));
+    const float* to_linear = SrgbByteToLinearTable();
+    return Eigen::Vector3f(to_linear[bgr[2]], to_linear[bgr[1]], to_linear[bgr[0]]);
+  };
+  const float tol = 0.02f;
+  // Quadrant centres of the textured quad (centre x = -0.11): image up is -y in the camera.
+  EXPECT_LT((colour_at({-0.16, -0.05, 0.5}) - Eigen::Vector3f(0.5f, 0, 0)).norm(), tol)
+      << colour_at({-0.16, -0.05, 0.5}).transpose();
+  EXPECT_LT((colour_at({-0.06, -0.05, 0.5}) - Eigen::Vector3f(0, 0.5f, 0)).norm(), tol);
+  EXPECT_LT((colour_at({-0.16, 0.05, 0.5}) - Eigen::Vector3f(0, 0, 0.5f)).norm(), tol);
+  EXPECT_LT((colour_at({-0.06, 0.05, 0.5}) - Eigen::Vector3f(0.5f, 0.5f, 0.5f)).norm(), tol);
+  // The painted quad's centre lies on the diagonal between vertices 0 and 2.
+  EXPECT_LT((colour_at({0.11, 0, 0.5}) - Eigen::Vector3f(0.3f, 0, 0.3f)).norm(), tol)
+      << colour_at({0.11, 0, 0.5}).transpose();
+}
+
 class DemoLike : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
