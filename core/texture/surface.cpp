@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: MIT
+#include "core/texture/surface.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/errors.h"
+#include "core/geometry/plane.h"
+#include "core/texture/union_find.h"
+
+namespace ecvgrasp {
+
+namespace {
+constexpr double kDegToRad = M_PI / 180.0;
+}
+
+void SurfaceOptions::Check() const {
+  auto fail = [](const char* field, const std::string& what) {
+    throw InputError("--set", std::string("surfaces.") + field, what);
+  };
+  if (!(max_normal_angle_deg > 0 && max_normal_angle_deg <= 180)) {
+    fail("max_normal_angle_deg", "must be in (0, 180] deg");
+  }
+  if (!(max_plane_distance_spacings > 0)) fail("max_plane_distance_spacings", "must be > 0");
+  if (!(corner_angle_deg > 0 && corner_angle_deg <= 180)) {
+    fail("corner_angle_deg", "must be in (0, 180] deg");
+  }
+}
+
+bool Surface::operator==(const Surface& o) const {
+  return id == o.id && surflings == o.surflings && boundary_surflings == o.boundary_surflings &&
+         texlet_count == o.texlet_count && centroid == o.centroid && normal == o.normal &&
+         plane_rms == o.plane_rms && on_table == o.on_table && is_table == o.is_table;
+}
+
+std::ostream& operator<<(std::ostream& os, const Surface& s) {
+  os << "Surface{id " << s.id << ", " << s.surflings.size() << " surflings ("
+     << s.boundary_surflings.size() << " boundary), " << s.texlet_count << " texlets, c ["
+     << s.centroid.transpose() << "], n [" << s.normal.transpose() << "]";
+  if (s.is_table) os << ", table";
+  if (s.on_table && !s.is_table) os << ", on table";
+  return os << "}";
+}
+
+std::vector<std::pair<SurflingId, SurflingId>> NeighbouringSurflings(
+    const std::vector<Texlet>& texlets) {
+  std::vector<std::pair<SurflingId, SurflingId>> pairs;
+  auto add = [&](SurflingId a, SurflingId b) {
+    if (!a.valid() || !b.valid() || a == b) return;
+    pairs.emplace_back(std::min(a, b), std::max(a, b));
+  };
+  for (const Texlet& t : texlets) {
+    if (!t.surfling.valid()) continue;
+    for (TexletId j : t.neighbours) {
+      const Texlet& u = texlets[j.value];
+      if (u.surfling.valid()) {
+        add(t.surfling, u.surfling);
+        continue;
+      }
+      // Bridge over one texlet that no surfling took (e.g. a mixed colour at a print edge).
+      for (TexletId k : u.neighbours) add(t.surfling, texlets[k.value].surfling);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+namespace {
+
+bool Compatible(const Surfling& a, const Surfling& b, const HexGrid& grid, const StereoRig& rig,
+                const SurfaceOptions& o) {
+  if (a.normal.dot(b.normal) < std::cos(o.max_normal_angle_deg * kDegToRad)) return false;
+  const double tol_a = o.max_plane_distance_spacings * GridSpacingAt(grid, rig, a.centre.z());
+  const double tol_b = o.max_plane_distance_spacings * GridSpacingAt(grid, rig, b.centre.z());
+  return std::abs(a.normal.dot(b.centre - a.centre)) <= tol_a &&
+         std::abs(b.normal.dot(a.centre - b.centre)) <= tol_b;
+}
+
+// Outward boundary direction of surfling s (in its plane) from the grid cells next to its
+// texlets that are not part of its surface; false when s has none.
+bool BoundaryDirection(const std::vector<Texlet>& texlets, const std::vector<Surfling>& surflings,
+                       const Surfling& s, const HexGrid& grid, const StereoRig& rig,
+                       Eigen::Vector3d& direction) {
+  const Eigen::Vector3d& n = s.normal;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  bool boundary = false;
+  int vectors = 0;
+  for (TexletId tid : s.texlets) {
+    const Texlet& t = texlets[tid.value];
+    for (int k = 0; k < kHexDirections; ++k) {
+      const TexletId j = t.grid_neighbours[k];
+      if (j.valid()) {
+        const Texlet& u = texlets[j.value];
+        if (u.surfling.valid() && surflings[u.surfling.value].surface == s.surface) continue;
+        // A texlet no surfling took but that continues this one in 3D is a hole, not an edge.
+        if (!u.surfling.valid() &&
+            std::binary_search(t.neighbours.begin(), t.neighbours.end(), j)) {
+          continue;
+        }
+      }
+      boundary = true;
+      int nr, nc;
+      grid.Neighbour(t.grid_row, t.grid_col, k, nr, nc);
+      const Eigen::Vector2d px = grid.Centre(nr, nc);
+      const Eigen::Vector3d ray = rig.camera.RayZ1(px.x(), px.y());
+      const double denom = n.dot(ray);
+      if (std::abs(denom) < 1e-9) continue;
+      const double lambda = n.dot(s.centre) / denom;
+      if (!(lambda > 0)) continue;
+      Eigen::Vector3d v = lambda * ray - s.centre;
+      v -= v.dot(n) * n;
+      if (!(v.norm() > 1e-9)) continue;
+      v.normalize();
+      if (vectors == 0) first = v;
+      sum += v;
+      ++vectors;
+    }
+  }
+  if (!boundary) return false;
+  // Opposite boundaries cancel on a strip one surfling wide; point to one side then.
+  if (vectors == 0) {
+    direction = s.major_axis;
+  } else if (sum.norm() < 0.25 * vectors) {
+    direction = first;
+  } else {
+    direction = sum.normalized();
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Surface> BuildSurfaces(const std::vector<Texlet>& texlets,
+                                   std::vector<Surfling>& surflings, const HexGrid& grid,
+                                   const StereoRig& rig, const SurfaceOptions& options) {
+  options.Check();
+  const auto pairs = NeighbouringSurflings(texlets);
+  internal::UnionFind uf(static_cast<int>(surflings.size()));
+  for (const auto& [a, b] : pairs) {
+    if (Compatible(surflings[a.value], surflings[b.value], grid, rig, options)) {
+      uf.Union(a.value, b.value);
+    }
+  }
+  std::vector<Surface> surfaces;
+  for (const std::vector<int>& group : uf.Groups()) {
+    Surface f;
+    f.id = SurfaceId(static_cast<int>(surfaces.size()));
+    std::vector<Eigen::Vector3d> pts;
+    for (int i : group) {
+      f.surflings.push_back(SurflingId(i));
+      surflings[i].surface = f.id;
+      for (TexletId t : surflings[i].texlets) pts.push_back(texlets[t.value].position);
+    }
+    f.texlet_count = static_cast<int>(pts.size());
+    const PlaneFit fit = FitPlane(pts);
+    f.centroid = fit.centroid;
+    f.normal = fit.normal;
+    if (!fit.valid) f.normal = surflings[group.front()].normal;
+    if (f.normal.dot(f.centroid) > 0) f.normal = -f.normal;
+    double ss = 0;
+    for (const auto& p : pts) ss += std::pow(f.normal.dot(p - f.centroid), 2);
+    f.plane_rms = pts.empty() ? 0 : std::sqrt(ss / pts.size());
+    surfaces.push_back(std::move(f));
+  }
+
+  for (Surfling& s : surflings) {
+    s.boundary = BoundaryDirection(texlets, surflings, s, grid, rig, s.boundary_direction);
+    s.corner = false;
+    if (!s.boundary) {
+      s.boundary_direction.setZero();
+      s.boundary_point.setZero();
+      continue;
+    }
+    double reach = 0;
+    for (TexletId t : s.texlets) {
+      reach = std::max(reach, (texlets[t.value].position - s.centre).dot(s.boundary_direction));
+    }
+    s.boundary_point =
+        s.centre + (reach + 0.5 * GridSpacingAt(grid, rig, s.centre.z())) * s.boundary_direction;
+  }
+  const double cos_corner = std::cos(options.corner_angle_deg * kDegToRad);
+  for (const auto& [a, b] : pairs) {
+    Surfling& sa = surflings[a.value];
+    Surfling& sb = surflings[b.value];
+    if (sa.surface != sb.surface || !sa.boundary || !sb.boundary) continue;
+    if (sa.boundary_direction.dot(sb.boundary_direction) < cos_corner) {
+      sa.corner = true;
+      sb.corner = true;
+    }
+  }
+  for (const Surfling& s : surflings) {
+    if (s.boundary) surfaces[s.surface.value].boundary_surflings.push_back(s.id);
+  }
+  return surfaces;
+}
+
+}  // namespace ecvgrasp

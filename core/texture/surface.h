@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// Surfaces: connected components of neighbouring surflings whose positions and orientations
+// are compatible (colour plays no part), and their boundary surflings with in-plane outward
+// directions and corners.
+#pragma once
+
+#include <Eigen/Core>
+#include <ostream>
+#include <vector>
+
+#include "core/common/options.h"
+#include "core/geometry/camera.h"
+#include "core/texture/ids.h"
+#include "core/texture/surfling.h"
+#include "core/texture/texlet.h"
+
+namespace ecvgrasp {
+
+struct SurfaceOptions {
+  double max_normal_angle_deg = 35.0;  // deg between neighbouring surflings' normals
+  // Each surfling's centre within this many grid spacings (3D, at its depth) of the other's
+  // plane, both ways.
+  double max_plane_distance_spacings = 1.0;
+  double corner_angle_deg = 40.0;  // deg: boundary direction turn that marks a corner
+
+  template <class V>
+  void Visit(V&& v) {
+    v("max_normal_angle_deg", max_normal_angle_deg, "deg: max normal angle of linked surflings");
+    v("max_plane_distance_spacings", max_plane_distance_spacings,
+      "grid spacings: max point-to-plane distance of linked surflings");
+    v("corner_angle_deg", corner_angle_deg, "deg: boundary turn that marks a corner");
+  }
+  void Check() const;  // throws InputError("--set", "surfaces.<field>", ...)
+};
+
+struct Surface {
+  SurfaceId id;
+  std::vector<SurflingId> surflings;           // members, ascending
+  std::vector<SurflingId> boundary_surflings;  // members flagged boundary, ascending
+  int texlet_count = 0;
+  // Least-squares plane through the member texlets (a curved surface's plane is only a
+  // summary): centroid (m), unit normal towards the camera, RMS distance (m).
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = -Eigen::Vector3d::UnitZ();
+  double plane_rms = 0;
+  bool on_table = false;  // most of its surflings lie on or below the table plane
+  bool is_table = false;  // it is the table itself (on the table plane and parallel to it)
+
+  bool operator==(const Surface& o) const;
+};
+std::ostream& operator<<(std::ostream& os, const Surface& s);
+
+// Surfling pairs that touch: a texlet 3D link joins them, directly or through one texlet that
+// belongs to no surfling. Pairs (a < b), sorted.
+std::vector<std::pair<SurflingId, SurflingId>> NeighbouringSurflings(
+    const std::vector<Texlet>& texlets);
+
+// Groups surflings into surfaces and sets each surfling's surface, boundary flag, direction,
+// boundary point and corner flag.
+std::vector<Surface> BuildSurfaces(const std::vector<Texlet>& texlets,
+                                   std::vector<Surfling>& surflings, const HexGrid& grid,
+                                   const StereoRig& rig, const SurfaceOptions& options);
+
+}  // namespace ecvgrasp

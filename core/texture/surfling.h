@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// Surflings: texlets pooled by colour similarity along their 3D links (transitively, by
+// union-find), each pool split by k-means on 3D position into subsets of about `target`
+// texlets; a plane fit of each subset gives its 6D pose, length and width.
+#pragma once
+
+#include <Eigen/Core>
+#include <ostream>
+#include <vector>
+
+#include "core/common/options.h"
+#include "core/geometry/camera.h"
+#include "core/texture/ids.h"
+#include "core/texture/texlet.h"
+
+namespace ecvgrasp {
+
+struct SurflingOptions {
+  double colour_delta_e = 10.0;  // CIELAB Delta E (CIE76) allowed across a pooled link
+  int target_texlets = 7;        // k = ceil(pool size / target) for the k-means split
+  // Every surfling has between min_texlets and max_texlets texlets: k-means clusters above
+  // the maximum are bisected along their principal axis, clusters below the minimum merge
+  // into the nearest cluster of their pool. Pools smaller than min_texlets are dropped (their
+  // texlets belong to no surfling), since a plane through fewer points says nothing.
+  int min_texlets = 3;
+  int max_texlets = 10;
+  int kmeans_iterations = 20;  // Lloyd iterations at most
+  int seed = 1;                // std::mt19937 seed for the k-means initialisation
+
+  template <class V>
+  void Visit(V&& v) {
+    v("colour_delta_e", colour_delta_e, "CIELAB Delta E: max colour difference in a pool");
+    v("target_texlets", target_texlets, "texlets: k-means target size of a surfling");
+    v("min_texlets", min_texlets, "texlets: smallest surfling (smaller pools are dropped)");
+    v("max_texlets", max_texlets, "texlets: largest surfling");
+    v("kmeans_iterations", kmeans_iterations, "k-means iterations at most");
+    v("seed", seed, "k-means initialisation seed");
+  }
+  void Check() const;  // throws InputError("--set", "surflings.<field>", ...)
+};
+
+struct Surfling {
+  SurflingId id;
+  std::vector<TexletId> texlets;  // members, ascending
+  int pool = -1;                  // colour pool it was split from
+  // 6D pose in the left camera frame: centre, unit normal towards the camera, unit in-plane
+  // principal axis (the length direction); minor = normal x major.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();       // m
+  Eigen::Vector3d normal = -Eigen::Vector3d::UnitZ();     // unit
+  Eigen::Vector3d major_axis = Eigen::Vector3d::UnitX();  // unit, in the plane
+  double length = 0;  // m, extent along major_axis (texlet centres plus one grid spacing)
+  double width = 0;   // m, extent along the minor axis (same)
+  Eigen::Vector3f colour = Eigen::Vector3f::Zero();  // linear RGB, mean of the texlets
+  double confidence = 0;                             // mean texlet confidence
+  // Set by BuildSurfaces.
+  SurfaceId surface;
+  bool boundary = false;  // some texlet lacks a same-surface grid neighbour
+  // unit, in the plane, outward and perpendicular to the local surface boundary (boundary only)
+  Eigen::Vector3d boundary_direction = Eigen::Vector3d::Zero();
+  // m: the surfling's outer edge along boundary_direction (boundary only)
+  Eigen::Vector3d boundary_point = Eigen::Vector3d::Zero();
+  bool corner = false;    // the boundary turns sharply here
+  bool on_table = false;  // centre on or below the table plane (not graspable)
+
+  Eigen::Vector3d minor_axis() const { return normal.cross(major_axis); }
+  bool operator==(const Surfling& o) const;
+};
+std::ostream& operator<<(std::ostream& os, const Surfling& s);
+
+// Pools, splits and fits; sets each member texlet's `surfling`.
+std::vector<Surfling> BuildSurflings(std::vector<Texlet>& texlets, const HexGrid& grid,
+                                     const StereoRig& rig, const SurflingOptions& options);
+
+}  // namespace ecvgrasp

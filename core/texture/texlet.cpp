@@ -1,0 +1,298 @@
+// SPDX-License-Identifier: MIT
+#include "core/texture/texlet.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/errors.h"
+#include "core/geometry/colour.h"
+#include "core/geometry/plane.h"
+
+namespace ecvgrasp {
+
+namespace {
+
+void Fail(const char* field, const std::string& what) {
+  throw InputError("--set", std::string("texlets.") + field, what);
+}
+
+bool InUnit(double x) { return x >= 0 && x <= 1; }
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+}  // namespace
+
+void TexletOptions::Check() const {
+  if (!(cell_radius >= 2 && cell_radius <= 64)) {
+    Fail("cell_radius", fmt::format("must be in [2, 64] px, got {}", cell_radius));
+  }
+  if (!InUnit(min_valid_fraction)) Fail("min_valid_fraction", "must be in [0, 1]");
+  if (!InUnit(min_cell_fraction)) Fail("min_cell_fraction", "must be in [0, 1]");
+  if (!(inlier_tolerance > 0)) Fail("inlier_tolerance", "must be > 0 px");
+  if (!InUnit(min_inlier_fraction)) Fail("min_inlier_fraction", "must be in [0, 1]");
+  if (!(link_max_spacings > 0)) Fail("link_max_spacings", "must be > 0");
+  if (!(link_max_angle_deg > 0 && link_max_angle_deg <= 180)) {
+    Fail("link_max_angle_deg", "must be in (0, 180] deg");
+  }
+}
+
+bool Texlet::operator==(const Texlet& o) const {
+  return id == o.id && grid_row == o.grid_row && grid_col == o.grid_col &&
+         cell_centre == o.cell_centre && pixel == o.pixel && colour == o.colour &&
+         disparity == o.disparity && valid_fraction == o.valid_fraction && position == o.position &&
+         normal == o.normal && confidence == o.confidence && plane_rms == o.plane_rms &&
+         grid_neighbours == o.grid_neighbours && neighbours == o.neighbours &&
+         surfling == o.surfling && on_table == o.on_table;
+}
+
+std::ostream& operator<<(std::ostream& os, const Texlet& t) {
+  return os << "Texlet{id " << t.id << ", cell (" << t.grid_row << "," << t.grid_col << "), px ("
+            << t.pixel.x() << "," << t.pixel.y() << "), d " << t.disparity << ", p ["
+            << t.position.transpose() << "], n [" << t.normal.transpose() << "], "
+            << t.neighbours.size() << " links, surfling " << t.surfling
+            << (t.on_table ? ", on table" : "") << "}";
+}
+
+HexGrid HexGrid::For(int width, int height, const TexletOptions& options) {
+  HexGrid g;
+  g.radius = options.cell_radius * width / 1280.0;
+  g.col_pitch = std::sqrt(3.0) * g.radius;
+  g.row_pitch = 1.5 * g.radius;
+  g.cols = std::max(1, static_cast<int>(std::ceil(width / g.col_pitch)));
+  g.rows = std::max(1, static_cast<int>(std::ceil(height / g.row_pitch)));
+  return g;
+}
+
+Eigen::Vector2d HexGrid::Centre(int row, int col) const {
+  const double shift = (row & 1) ? 0.5 * col_pitch : 0.0;
+  return {0.5 * col_pitch + col * col_pitch + shift - 0.5, 0.5 * row_pitch + row * row_pitch - 0.5};
+}
+
+void HexGrid::Neighbour(int row, int col, int k, int& nrow, int& ncol) const {
+  // Offset coordinates with odd rows shifted right by half a pitch.
+  static constexpr int kEven[6][2] = {{0, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}};
+  static constexpr int kOdd[6][2] = {{0, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, 0}, {1, 1}};
+  const int(*d)[2] = (row & 1) ? kOdd : kEven;
+  nrow = row + d[k][0];
+  ncol = col + d[k][1];
+}
+
+void HexGrid::CellOf(double u, double v, int& row, int& col) const {
+  const int r0 = static_cast<int>(std::lround((v + 0.5 - 0.5 * row_pitch) / row_pitch));
+  double best = 1e300;
+  row = 0;
+  col = 0;
+  for (int r = r0 - 1; r <= r0 + 1; ++r) {
+    const double shift = (r & 1) ? 0.5 * col_pitch : 0.0;
+    const int c = static_cast<int>(std::lround((u + 0.5 - 0.5 * col_pitch - shift) / col_pitch));
+    const Eigen::Vector2d centre = Centre(r, c);
+    const double d2 = (centre - Eigen::Vector2d(u, v)).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      row = r;
+      col = c;
+    }
+  }
+}
+
+std::vector<Eigen::Vector2d> HexGrid::Polygon(int row, int col) const {
+  std::vector<Eigen::Vector2d> corners;
+  const Eigen::Vector2d c = Centre(row, col);
+  for (int k = 0; k < 6; ++k) {
+    const double a = (90.0 + 60.0 * k) * kDegToRad;
+    corners.emplace_back(c.x() + radius * std::cos(a), c.y() + radius * std::sin(a));
+  }
+  return corners;
+}
+
+double GridSpacingAt(const HexGrid& grid, const StereoRig& rig, double z) {
+  return grid.col_pitch * z / rig.camera.fx;
+}
+
+namespace {
+
+// Least-squares disparity plane d = a (u - u0) + b (v - v0) + k over the listed pixels.
+struct DisparityPlane {
+  double a = 0, b = 0, k = 0;
+  double u0 = 0, v0 = 0;
+  bool ok = false;
+  double At(double u, double v) const { return a * (u - u0) + b * (v - v0) + k; }
+};
+
+struct CellPixel {
+  float u, v, d;
+};
+
+DisparityPlane FitDisparityPlane(const std::vector<CellPixel>& px, const std::vector<char>& use,
+                                 double u0, double v0) {
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (size_t i = 0; i < px.size(); ++i) {
+    if (!use[i]) continue;
+    const Eigen::Vector3d row(px[i].u - u0, px[i].v - v0, 1.0);
+    ata += row * row.transpose();
+    atb += row * px[i].d;
+    ++n;
+  }
+  DisparityPlane p;
+  p.u0 = u0;
+  p.v0 = v0;
+  if (n < 3) return p;
+  Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
+  if (ldlt.info() != Eigen::Success || std::abs(ata.determinant()) < 1e-9) return p;
+  const Eigen::Vector3d x = ldlt.solve(atb);
+  if (!x.allFinite()) return p;
+  p.a = x(0);
+  p.b = x(1);
+  p.k = x(2);
+  p.ok = true;
+  return p;
+}
+
+}  // namespace
+
+std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& disparity,
+                                   const StereoRig& rig, const TexletOptions& options) {
+  options.Check();
+  CV_Assert(left_bgr.type() == CV_8UC3 && disparity.type() == CV_32FC1 &&
+            left_bgr.size() == disparity.size());
+  const HexGrid grid = HexGrid::For(left_bgr.cols, left_bgr.rows, options);
+  const int ncells = grid.rows * grid.cols;
+
+  // Bucket the pixels by cell (counting sort), so each cell's pixels are contiguous.
+  std::vector<int> cell_of(static_cast<size_t>(left_bgr.rows) * left_bgr.cols, -1);
+  std::vector<int> count(ncells + 1, 0);
+  for (int r = 0; r < left_bgr.rows; ++r) {
+    for (int c = 0; c < left_bgr.cols; ++c) {
+      int gr, gc;
+      grid.CellOf(c, r, gr, gc);
+      if (!grid.Contains(gr, gc)) continue;
+      const int cell = gr * grid.cols + gc;
+      cell_of[static_cast<size_t>(r) * left_bgr.cols + c] = cell;
+      ++count[cell + 1];
+    }
+  }
+  for (int i = 0; i < ncells; ++i) count[i + 1] += count[i];
+  std::vector<int> order(count[ncells]);
+  {
+    std::vector<int> fill(count.begin(), count.end() - 1);
+    for (size_t p = 0; p < cell_of.size(); ++p) {
+      if (cell_of[p] >= 0) order[fill[cell_of[p]]++] = static_cast<int>(p);
+    }
+  }
+
+  const float* lut = SrgbByteToLinearTable();
+  const double full_area = 1.5 * std::sqrt(3.0) * grid.radius * grid.radius;
+  const PinholeCamera& cam = rig.camera;
+  std::vector<Texlet> texlets;
+  std::vector<int> texlet_of_cell(ncells, -1);
+  std::vector<CellPixel> px;
+  std::vector<char> use;
+  std::vector<float> ds;
+  for (int cell = 0; cell < ncells; ++cell) {
+    const int begin = count[cell], end = count[cell + 1];
+    const int n = end - begin;
+    if (n < options.min_cell_fraction * full_area || n < 3) continue;
+    px.clear();
+    Eigen::Vector3d colour = Eigen::Vector3d::Zero();
+    for (int i = begin; i < end; ++i) {
+      const int p = order[i];
+      const int r = p / left_bgr.cols, c = p % left_bgr.cols;
+      const cv::Vec3b bgr = left_bgr.at<cv::Vec3b>(r, c);
+      colour += Eigen::Vector3d(lut[bgr[2]], lut[bgr[1]], lut[bgr[0]]);
+      const float d = disparity.at<float>(r, c);
+      if (std::isfinite(d) && d > 0)
+        px.push_back({static_cast<float>(c), static_cast<float>(r), d});
+    }
+    const double valid_fraction = static_cast<double>(px.size()) / n;
+    if (valid_fraction < options.min_valid_fraction || px.size() < 3) continue;
+
+    // Robust disparity: the median, then a plane through the pixels near it, then a refit on
+    // the plane's inliers. A plane in disparity space is a plane in 3D (d = f B / z is affine
+    // in (u, v) on a 3D plane), and the matcher's noise is isotropic there.
+    ds.resize(px.size());
+    for (size_t i = 0; i < px.size(); ++i) ds[i] = px[i].d;
+    std::nth_element(ds.begin(), ds.begin() + ds.size() / 2, ds.end());
+    const double median = ds[ds.size() / 2];
+    const int row = cell / grid.cols, col = cell % grid.cols;
+    const Eigen::Vector2d centre = grid.Centre(row, col);
+    // Wide first gate: a slanted face changes disparity by up to ~0.6 px per px.
+    const double gate = std::max(2.0 * options.inlier_tolerance, 0.6 * grid.radius);
+    use.assign(px.size(), 0);
+    for (size_t i = 0; i < px.size(); ++i) use[i] = std::abs(px[i].d - median) <= gate;
+    DisparityPlane plane = FitDisparityPlane(px, use, centre.x(), centre.y());
+    if (!plane.ok) continue;
+    for (int pass = 0; pass < 2; ++pass) {
+      for (size_t i = 0; i < px.size(); ++i) {
+        use[i] = std::abs(px[i].d - plane.At(px[i].u, px[i].v)) <= options.inlier_tolerance;
+      }
+      plane = FitDisparityPlane(px, use, centre.x(), centre.y());
+      if (!plane.ok) break;
+    }
+    if (!plane.ok) continue;
+    int inliers = 0;
+    double ss = 0;
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < px.size(); ++i) {
+      if (!use[i]) continue;
+      ++inliers;
+      centroid += Eigen::Vector2d(px[i].u, px[i].v);
+      ss += std::pow(px[i].d - plane.At(px[i].u, px[i].v), 2);
+    }
+    const double inlier_fraction = static_cast<double>(inliers) / px.size();
+    if (inlier_fraction < options.min_inlier_fraction || inliers < 3) continue;
+    centroid /= inliers;
+    const double d_at = plane.At(centroid.x(), centroid.y());
+    if (!(d_at > 0)) continue;
+
+    Texlet t;
+    t.grid_row = row;
+    t.grid_col = col;
+    t.cell_centre = centre;
+    t.pixel = centroid;
+    t.colour = (colour / n).cast<float>();
+    t.disparity = d_at;
+    t.valid_fraction = valid_fraction;
+    t.position = rig.Triangulate(centroid.x(), centroid.y(), d_at);
+    // d = a (u - cx) + b (v - cy) + c0 on the 3D plane n.x + e = 0 gives
+    // n ~ (a, b fy / fx, c0 / fx).
+    const double c0 = plane.At(cam.cx, cam.cy);
+    Eigen::Vector3d normal(plane.a, plane.b * cam.fy / cam.fx, c0 / cam.fx);
+    if (!(normal.norm() > 0) || !normal.allFinite()) continue;
+    normal.normalize();
+    if (normal.dot(t.position) > 0) normal = -normal;
+    t.normal = normal;
+    t.confidence = valid_fraction * inlier_fraction;
+    t.plane_rms = std::sqrt(ss / inliers);
+    t.id = TexletId(static_cast<int>(texlets.size()));
+    texlet_of_cell[cell] = t.id.value;
+    texlets.push_back(std::move(t));
+  }
+
+  // Grid neighbours, then the 3D links that survive.
+  const double cos_max = std::cos(options.link_max_angle_deg * kDegToRad);
+  for (Texlet& t : texlets) {
+    for (int k = 0; k < kHexDirections; ++k) {
+      int nr, nc;
+      grid.Neighbour(t.grid_row, t.grid_col, k, nr, nc);
+      if (!grid.Contains(nr, nc)) continue;
+      const int j = texlet_of_cell[nr * grid.cols + nc];
+      if (j < 0) continue;
+      t.grid_neighbours[k] = TexletId(j);
+      const Texlet& o = texlets[j];
+      const double z = 0.5 * (t.position.z() + o.position.z());
+      const double max_dist = options.link_max_spacings * GridSpacingAt(grid, rig, z);
+      if ((t.position - o.position).norm() > max_dist) continue;
+      if (options.link_use_orientation && t.normal.dot(o.normal) < cos_max) continue;
+      t.neighbours.push_back(TexletId(j));
+    }
+    std::sort(t.neighbours.begin(), t.neighbours.end());
+  }
+  return texlets;
+}
+
+}  // namespace ecvgrasp

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// Texlets: a hexagonal grid over the left image; per cell the mean colour, a robust disparity
+// and, where enough pixels were matched, a 3D patch (centre, normal) with links to the grid
+// neighbours that stay close in 3D.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <opencv2/core.hpp>
+#include <ostream>
+#include <vector>
+
+#include "core/common/options.h"
+#include "core/geometry/camera.h"
+#include "core/texture/ids.h"
+
+namespace ecvgrasp {
+
+// Pixel-valued options are given for a 1280 px wide image and scaled by width / 1280, so the
+// same defaults describe the same scene at any resolution.
+struct TexletOptions {
+  double cell_radius = 6.0;          // px at 1280 width: hexagon centre-to-corner distance
+  double min_valid_fraction = 0.6;   // of the cell's pixels with a valid disparity
+  double min_cell_fraction = 0.5;    // of a full hexagon's area inside the image
+  double inlier_tolerance = 1.0;     // px: disparity residual to the cell's plane fit
+  double min_inlier_fraction = 0.6;  // of the valid pixels agreeing with the plane fit
+  // A 3D link survives when the centres are at most this many grid spacings apart, the
+  // spacing being the 3D length of one cell step at the pair's mean depth.
+  double link_max_spacings = 3.0;
+  bool link_use_orientation = true;  // also require similar normals for a 3D link
+  double link_max_angle_deg = 20.0;  // deg: normal difference allowed across a 3D link
+
+  template <class V>
+  void Visit(V&& v) {
+    v("cell_radius", cell_radius, "px at 1280 width: hexagon radius");
+    v("min_valid_fraction", min_valid_fraction, "fraction of cell pixels with disparity");
+    v("min_cell_fraction", min_cell_fraction, "fraction of a hexagon inside the image");
+    v("inlier_tolerance", inlier_tolerance, "px: disparity residual to the cell plane");
+    v("min_inlier_fraction", min_inlier_fraction, "fraction of valid pixels on the cell plane");
+    v("link_max_spacings", link_max_spacings, "grid spacings: max 3D distance of a link");
+    v("link_use_orientation", link_use_orientation, "links also need similar normals");
+    v("link_max_angle_deg", link_max_angle_deg, "deg: max normal change across a link");
+  }
+  void Check() const;  // throws InputError("--set", "texlets.<field>", ...)
+};
+
+// Grid direction k of a cell's six neighbours: E, NE, NW, W, SW, SE (image y down).
+constexpr int kHexDirections = 6;
+
+struct Texlet {
+  TexletId id;
+  int grid_row = 0;  // hex grid cell (offset coordinates, odd rows shifted right)
+  int grid_col = 0;
+  Eigen::Vector2d cell_centre = Eigen::Vector2d::Zero();  // px, left image, the hexagon centre
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();        // px, centroid of the pixels used in 3D
+  Eigen::Vector3f colour = Eigen::Vector3f::Zero();       // linear RGB mean over the cell
+  double disparity = 0;       // px at `pixel` (from the cell's disparity plane)
+  double valid_fraction = 0;  // of the cell's pixels with a valid disparity
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, left camera frame
+  Eigen::Vector3d normal = -Eigen::Vector3d::UnitZ();  // unit, towards the camera
+  double confidence = 0;  // [0,1]: valid fraction x plane inlier fraction
+  double plane_rms = 0;   // px: RMS disparity residual of the inliers to the cell plane
+  // Grid neighbours that are texlets too, per direction (invalid id where none).
+  std::array<TexletId, kHexDirections> grid_neighbours{};
+  // The grid neighbours that stay close (and similarly oriented) in 3D, ascending ids.
+  std::vector<TexletId> neighbours;
+  SurflingId surfling;    // set by BuildSurflings; invalid when its pool was too small
+  bool on_table = false;  // on or below the table plane (not graspable, kept for display)
+
+  bool operator==(const Texlet& o) const;
+};
+std::ostream& operator<<(std::ostream& os, const Texlet& t);
+
+// The hexagonal grid for an image size and options.
+struct HexGrid {
+  double radius = 6;     // px, centre to corner
+  double col_pitch = 0;  // px, sqrt(3) radius
+  double row_pitch = 0;  // px, 1.5 radius
+  int rows = 0;
+  int cols = 0;
+
+  static HexGrid For(int width, int height, const TexletOptions& options);
+  Eigen::Vector2d Centre(int row, int col) const;
+  // Neighbour cell in direction k (may be outside the grid).
+  void Neighbour(int row, int col, int k, int& nrow, int& ncol) const;
+  bool Contains(int row, int col) const { return row >= 0 && col >= 0 && row < rows && col < cols; }
+  // Nearest cell centre to pixel centre (u, v).
+  void CellOf(double u, double v, int& row, int& col) const;
+  // Hexagon corners (pointy top), px, for drawing.
+  std::vector<Eigen::Vector2d> Polygon(int row, int col) const;
+};
+
+// 3D length (m) of one grid step at depth z (m) for a fronto-parallel surface.
+double GridSpacingAt(const HexGrid& grid, const StereoRig& rig, double z);
+
+// The texlets of the left image that have a valid 3D patch, with their grid neighbours and 3D
+// links. `disparity` follows core/stereo/disparity.h (CV_32F px, NaN invalid).
+std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& disparity,
+                                   const StereoRig& rig, const TexletOptions& options);
+
+}  // namespace ecvgrasp

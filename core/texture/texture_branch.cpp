@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+#include "core/texture/texture_branch.h"
+
+#include <chrono>
+
+namespace ecvgrasp {
+
+void TextureBranchOptions::Check() const {
+  disparity.Check();
+  texlets.Check();
+  surflings.Check();
+  surfaces.Check();
+  table.Check();
+}
+
+namespace {
+
+class StageTimer {
+ public:
+  explicit StageTimer(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
+  void Done(const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    out_.emplace_back(stage, std::chrono::duration<double, std::milli>(now - start_).count());
+    start_ = now;
+  }
+
+ private:
+  std::vector<std::pair<std::string, double>>& out_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+template <class Vec>
+nlohmann::json Arr(const Vec& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+template <class Ids>
+nlohmann::json IdList(const Ids& ids) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& id : ids) a.push_back(id.value);
+  return a;
+}
+
+}  // namespace
+
+TextureBranchResult RunTextureBranch(const StereoFrame& frame,
+                                     const TextureBranchOptions& options) {
+  options.Check();
+  TextureBranchResult r;
+  StageTimer timer(r.timings_ms);
+  r.disparity_range = DisparityRangeFor(frame.rig, options.disparity);
+  r.disparity = ComputeDisparity(frame.left, frame.right, frame.rig, options.disparity);
+  timer.Done("disparity");
+  r.grid = HexGrid::For(frame.left.cols, frame.left.rows, options.texlets);
+  r.texlets = ExtractTexlets(frame.left, r.disparity, frame.rig, options.texlets);
+  timer.Done("texlets");
+  r.surflings = BuildSurflings(r.texlets, r.grid, frame.rig, options.surflings);
+  timer.Done("surflings");
+  r.surfaces = BuildSurfaces(r.texlets, r.surflings, r.grid, frame.rig, options.surfaces);
+  timer.Done("surfaces");
+  r.table = FindTablePlane(r.texlets, frame.rig, options.table);
+  FlagOnTable(r.table, options.table, r.texlets, r.surflings, r.surfaces);
+  timer.Done("table");
+  return r;
+}
+
+std::vector<std::string> TextureStageNames() {
+  return {"disparity", "texlets", "surflings", "surfaces", "table"};
+}
+
+void ApplyTextureOverrides(std::vector<OptionOverride>& overrides, TextureBranchOptions& options) {
+  ApplyOverrides("disparity", overrides, options.disparity);
+  ApplyOverrides("texlets", overrides, options.texlets);
+  ApplyOverrides("surflings", overrides, options.surflings);
+  ApplyOverrides("surfaces", overrides, options.surfaces);
+  ApplyOverrides("table", overrides, options.table);
+  options.Check();
+}
+
+nlohmann::json TextureOptionsToJson(const TextureBranchOptions& options) {
+  return {{"disparity", OptionsToJson(options.disparity)},
+          {"texlets", OptionsToJson(options.texlets)},
+          {"surflings", OptionsToJson(options.surflings)},
+          {"surfaces", OptionsToJson(options.surfaces)},
+          {"table", OptionsToJson(options.table)}};
+}
+
+nlohmann::json TextureHierarchyToJson(const TextureBranchResult& r) {
+  nlohmann::json texlets = nlohmann::json::array();
+  for (const Texlet& t : r.texlets) {
+    texlets.push_back({{"id", t.id.value},
+                       {"grid", {t.grid_row, t.grid_col}},
+                       {"pixel", Arr(t.pixel)},
+                       {"colour", Arr(t.colour)},
+                       {"disparity", t.disparity},
+                       {"valid_fraction", t.valid_fraction},
+                       {"position", Arr(t.position)},
+                       {"normal", Arr(t.normal)},
+                       {"confidence", t.confidence},
+                       {"neighbours", IdList(t.neighbours)},
+                       {"surfling", t.surfling.value},
+                       {"on_table", t.on_table}});
+  }
+  nlohmann::json surflings = nlohmann::json::array();
+  for (const Surfling& s : r.surflings) {
+    nlohmann::json j = {{"id", s.id.value},
+                        {"texlets", IdList(s.texlets)},
+                        {"pool", s.pool},
+                        {"centre", Arr(s.centre)},
+                        {"normal", Arr(s.normal)},
+                        {"major_axis", Arr(s.major_axis)},
+                        {"length", s.length},
+                        {"width", s.width},
+                        {"colour", Arr(s.colour)},
+                        {"confidence", s.confidence},
+                        {"surface", s.surface.value},
+                        {"boundary", s.boundary},
+                        {"corner", s.corner},
+                        {"on_table", s.on_table}};
+    if (s.boundary) {
+      j["boundary_direction"] = Arr(s.boundary_direction);
+      j["boundary_point"] = Arr(s.boundary_point);
+    }
+    surflings.push_back(std::move(j));
+  }
+  nlohmann::json surfaces = nlohmann::json::array();
+  for (const Surface& f : r.surfaces) {
+    nlohmann::json boundary = nlohmann::json::array();
+    for (SurflingId b : f.boundary_surflings) {
+      const Surfling& s = r.surflings[b.value];
+      boundary.push_back({{"surfling", b.value},
+                          {"direction", Arr(s.boundary_direction)},
+                          {"point", Arr(s.boundary_point)},
+                          {"corner", s.corner}});
+    }
+    surfaces.push_back({{"id", f.id.value},
+                        {"surflings", IdList(f.surflings)},
+                        {"boundary", std::move(boundary)},
+                        {"texlet_count", f.texlet_count},
+                        {"centroid", Arr(f.centroid)},
+                        {"normal", Arr(f.normal)},
+                        {"plane_rms", f.plane_rms},
+                        {"on_table", f.on_table},
+                        {"is_table", f.is_table}});
+  }
+  nlohmann::json table = {{"found", r.table.found()},
+                          {"source", ToString(r.table.source)},
+                          {"plane", Arr(r.table.plane_in_cam)},
+                          {"inliers", r.table.inliers}};
+  return {{"texlets", std::move(texlets)},
+          {"surflings", std::move(surflings)},
+          {"surfaces", std::move(surfaces)},
+          {"table", std::move(table)}};
+}
+
+}  // namespace ecvgrasp
