@@ -3,14 +3,13 @@
 // Parsing and validation live in scene_loader.h; nothing here knows about JSON.
 #pragma once
 
-#include <filesystem>
-#include <memory>
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <filesystem>
+#include <memory>
 #include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 #include "core/geometry/camera.h"
 
@@ -23,6 +22,9 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3f> normals;
   std::vector<Eigen::Vector2f> uvs;  // texture coordinates, (0,0) = top-left of the texture
   std::vector<Eigen::Vector3i> triangles;
+  // Per-vertex albedo (linear RGB), empty or the same size as vertices: meshes with vertex
+  // colours and no texture. Material::albedo then holds their mean.
+  std::vector<Eigen::Vector3f> colours;
 };
 
 // Surface appearance. `texture` (CV_32FC3, linear RGB in [0,1], RGB channel order) multiplies
@@ -49,6 +51,8 @@ struct Shape {
   double height = 0.1;                      // m (kCylinder), along +z
   // (radius, z) pairs from bottom to top, m (kRevolution); the solid is closed by caps.
   std::vector<Eigen::Vector2d> profile;
+  bool open_top = false;  // kRevolution: no top cap (cups)
+  double wall = 0.0;      // m, kRevolution with open_top: wall thickness of the inside surface
   std::filesystem::path mesh_file;  // resolved path (kMesh)
   double scale = 1.0;               // applied to the mesh file's units (kMesh)
 };
@@ -78,15 +82,15 @@ struct Light {
 };
 
 struct NoiseModel {
-  double sigma = 1.5;       // 8-bit grey levels, additive Gaussian read noise
-  double shot_gain = 0.0;   // extra variance per grey level (photon noise), levels
+  double sigma = 1.5;      // 8-bit grey levels, additive Gaussian read noise
+  double shot_gain = 0.0;  // extra variance per grey level (photon noise), levels
 };
 
 struct Table {
   Eigen::Vector2d size{1.2, 0.8};  // m, along world x and y, top face at z = 0, centred
   double thickness = 0.03;         // m
   double friction = 0.5;
-  MeshPart part;                   // top face tessellation in the world frame
+  MeshPart part;  // top face tessellation in the world frame
 };
 
 struct Scene {

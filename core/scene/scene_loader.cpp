@@ -1,0 +1,509 @@
+// SPDX-License-Identifier: MIT
+// The schema lives here, field by field, in the order scenes/README.md documents it.
+#include "core/scene/scene_loader.h"
+
+#include <fmt/format.h>
+
+#include <climits>
+#include <cmath>
+#include <map>
+
+#include "core/common/errors.h"
+#include "core/geometry/plane.h"
+#include "core/geometry/pose.h"
+#include "core/scene/json_check.h"
+#include "core/scene/mesh_loader.h"
+#include "core/scene/shapes.h"
+#include "core/scene/textures.h"
+
+namespace ecvgrasp {
+namespace {
+
+namespace fs = std::filesystem;
+using internal::JsonNode;
+
+constexpr const char* kFormat = "ecvgrasp-scene/1";
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+// Where relative paths resolve and which folder they may not leave.
+struct PathContext {
+  fs::path naming_file;  // the file whose JSON holds the path
+  fs::path root;
+};
+
+fs::path DefaultRoot(const fs::path& file) {
+  const fs::path dir = fs::absolute(file).parent_path();
+  std::error_code ec;
+  for (fs::path p = dir;; p = p.parent_path()) {
+    if (fs::is_directory(p / "objects", ec)) return p;
+    if (p == p.root_path() || p.empty()) break;
+  }
+  return dir;
+}
+
+fs::path Canonical(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? fs::absolute(p).lexically_normal() : c;
+}
+
+bool IsInside(const fs::path& file, const fs::path& root) {
+  const fs::path rel = Canonical(file).lexically_relative(Canonical(root));
+  return !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
+}
+
+// A path field: resolved against the naming file's folder, kept inside the root.
+fs::path ResolvePath(const JsonNode& node, const PathContext& ctx) {
+  const std::string text = node.String();
+  if (text.empty()) node.Fail("empty path");
+  const fs::path p(text);
+  const fs::path full = Canonical(p.is_absolute() ? p : ctx.naming_file.parent_path() / p);
+  if (!IsInside(full, ctx.root)) {
+    node.Fail(fmt::format("path '{}' leaves the scene root '{}'", text, ctx.root.string()));
+  }
+  return full;
+}
+
+int Seed(const JsonNode& node) { return node.Integer(0, INT_MAX); }
+
+TextureSpec ParseTexture(const JsonNode& node, const PathContext& ctx) {
+  node.RequireObject();
+  const JsonNode kind_node = node.At("kind");
+  const std::string kind = kind_node.String();
+  TextureSpec spec;
+  if (kind == "plain") {
+    node.AllowOnly({"kind", "colour"});
+    spec.kind = TextureSpec::Kind::kPlain;
+    spec.colour = node.At("colour").Colour();
+  } else if (kind == "label") {
+    node.AllowOnly({"kind", "seed", "base", "colours", "ink"});
+    spec.kind = TextureSpec::Kind::kLabel;
+    spec.seed = Seed(node.At("seed"));
+    spec.colour = node.At("base").Colour();
+    for (const JsonNode& c : node.At("colours").Items(1, 16)) spec.accents.push_back(c.Colour());
+    if (auto ink = node.Find("ink")) spec.ink = ink->Colour();
+  } else if (kind == "wood") {
+    node.AllowOnly({"kind", "seed", "colour", "dark", "ring_spacing", "plank_width"});
+    spec.kind = TextureSpec::Kind::kWood;
+    spec.seed = Seed(node.At("seed"));
+    spec.colour = Eigen::Vector3f(0.50f, 0.30f, 0.15f);
+    if (auto c = node.Find("colour")) spec.colour = c->Colour();
+    if (auto c = node.Find("dark")) spec.dark = c->Colour();
+    if (auto r = node.Find("ring_spacing")) spec.ring_spacing = r->Positive();
+    if (auto w = node.Find("plank_width")) spec.plank_width = w->NonNegative();
+  } else if (kind == "noise") {
+    node.AllowOnly({"kind", "seed", "colour", "amplitude", "feature_size", "octaves"});
+    spec.kind = TextureSpec::Kind::kNoise;
+    spec.seed = Seed(node.At("seed"));
+    spec.colour = node.At("colour").Colour();
+    if (auto a = node.Find("amplitude")) spec.amplitude = a->InRange(0, 1);
+    if (auto f = node.Find("feature_size")) spec.feature_size = f->Positive();
+    if (auto o = node.Find("octaves")) spec.octaves = o->Integer(1, 8);
+  } else if (kind == "image") {
+    node.AllowOnly({"kind", "file"});
+    spec.kind = TextureSpec::Kind::kImage;
+    const JsonNode file_node = node.At("file");
+    const fs::path file = ResolvePath(file_node, ctx);
+    spec.image =
+        std::make_shared<const cv::Mat>(ReadTextureImage(file, file_node.file(), file_node.path()));
+  } else {
+    kind_node.Fail(fmt::format(
+        "unknown texture kind '{}' (expected plain, label, wood, noise or image)", kind));
+  }
+  return spec;
+}
+
+Material MakeMaterial(const TextureSpec& spec, const Eigen::Vector2d& size_m,
+                      const SceneLoadOptions& options) {
+  Material m;
+  if (spec.kind == TextureSpec::Kind::kPlain) {
+    m.albedo = spec.colour;  // no texture: a plain surface needs no texels
+    return m;
+  }
+  auto texture = std::make_shared<const cv::Mat>(
+      BakeTexture(spec, size_m, options.texels_per_metre, options.max_texture_side));
+  const cv::Scalar mean = cv::mean(*texture);
+  m.albedo = Eigen::Vector3f(static_cast<float>(mean[0]), static_cast<float>(mean[1]),
+                             static_cast<float>(mean[2]));
+  m.texture = std::move(texture);
+  return m;
+}
+
+std::vector<Eigen::Vector2d> ParseProfile(const JsonNode& node) {
+  std::vector<Eigen::Vector2d> profile;
+  for (const JsonNode& p : node.Items(2, 4096)) {
+    const std::vector<JsonNode> rz = p.Items(2, 2);
+    const double r = rz[0].Number();
+    if (r < 0) rz[0].Fail(fmt::format("radius must be >= 0, got {}", r));
+    const double z = rz[1].Number();
+    if (!profile.empty()) {
+      if (z < profile.back().y()) {
+        rz[1].Fail(fmt::format("profile must be monotone in z (bottom to top): z = {} after {}", z,
+                               profile.back().y()));
+      }
+      if (z == profile.back().y() && r == profile.back().x()) p.Fail("repeats the previous point");
+    }
+    profile.emplace_back(r, z);
+  }
+  if (!(profile.back().y() > profile.front().y())) node.Fail("profile must span a height > 0");
+  bool any_radius = false;
+  for (const Eigen::Vector2d& p : profile) any_radius = any_radius || p.x() > 0;
+  if (!any_radius) node.Fail("profile has no radius > 0");
+  return profile;
+}
+
+// Parses the shape (and its mesh file, if any) into `object`, tessellated into parts.
+std::vector<ShapePart> ParseShape(const JsonNode& node, const PathContext& ctx,
+                                  const SceneLoadOptions& options, SceneObject& object,
+                                  std::vector<MeshPart>& mesh_parts) {
+  node.RequireObject();
+  Shape& shape = object.shape;
+  if (node.Has("box")) {
+    node.AllowOnly({"box"});
+    const std::vector<JsonNode> size = node.At("box").Items(3, 3);
+    shape.kind = Shape::Kind::kBox;
+    shape.box_size = {size[0].Positive(), size[1].Positive(), size[2].Positive()};
+    return TessellateBox(shape.box_size);
+  }
+  if (node.Has("cylinder")) {
+    node.AllowOnly({"cylinder"});
+    const JsonNode cyl = node.At("cylinder");
+    cyl.AllowOnly({"radius", "height"});
+    shape.kind = Shape::Kind::kCylinder;
+    shape.radius = cyl.At("radius").Positive();
+    shape.height = cyl.At("height").Positive();
+    return TessellateCylinder(shape.radius, shape.height, options.round_segments);
+  }
+  if (node.Has("revolution")) {
+    node.AllowOnly({"revolution"});
+    const JsonNode rev = node.At("revolution");
+    rev.AllowOnly({"profile", "open_top", "wall"});
+    shape.kind = Shape::Kind::kRevolution;
+    shape.profile = ParseProfile(rev.At("profile"));
+    if (auto o = rev.Find("open_top")) shape.open_top = o->Bool();
+    if (auto w = rev.Find("wall")) {
+      shape.wall = w->NonNegative();
+      if (shape.wall > 0 && !shape.open_top) w->Fail("a wall needs \"open_top\": true");
+      const double floor_z = shape.profile.front().y() + shape.wall;
+      if (floor_z >= shape.profile.back().y()) w->Fail("wall is thicker than the vessel is high");
+      for (const Eigen::Vector2d& p : shape.profile) {
+        if (p.y() >= floor_z && p.x() <= shape.wall) {
+          w->Fail(fmt::format("wall {} m is not thinner than the radius {} m at z = {}", shape.wall,
+                              p.x(), p.y()));
+        }
+      }
+    }
+    return TessellateRevolution(shape.profile, options.round_segments, shape.open_top, shape.wall);
+  }
+  if (node.Has("mesh")) {
+    node.AllowOnly({"mesh", "scale"});
+    const JsonNode mesh = node.At("mesh");
+    shape.kind = Shape::Kind::kMesh;
+    shape.mesh_file = ResolvePath(mesh, ctx);
+    if (auto s = node.Find("scale")) shape.scale = s->Positive();
+    try {
+      mesh_parts = LoadMeshFile(shape.mesh_file, {shape.scale, ctx.root});
+    } catch (const InputError& e) {
+      mesh.Fail(e.what());  // e.what() starts with the mesh file's path
+    }
+    return {};
+  }
+  if (node.json().empty()) node.Fail("expected one of box, cylinder, revolution, mesh");
+  const std::string key = node.json().items().begin().key();
+  JsonNode(node.json()[key], node.file(), node.path() + "." + key)
+      .Fail(fmt::format("unknown shape '{}' (expected box, cylinder, revolution or mesh)", key));
+}
+
+// An object model (from its own file or inline in a scene) in its object frame.
+SceneObject ParseObjectModel(const JsonNode& node, const PathContext& ctx,
+                             const SceneLoadOptions& options) {
+  node.AllowOnly(
+      {"name", "shape", "texture", "part_textures", "mass", "friction", "specular", "shininess"});
+  SceneObject object;
+  const JsonNode name = node.At("name");
+  object.name = name.String();
+  if (object.name.empty()) name.Fail("empty name");
+  std::vector<MeshPart> mesh_parts;
+  const std::vector<ShapePart> shape_parts =
+      ParseShape(node.At("shape"), ctx, options, object, mesh_parts);
+  object.mass = node.At("mass").Positive();
+  object.friction = node.At("friction").InRange(0, 10);
+  Material finish;
+  if (auto s = node.Find("specular")) finish.specular = static_cast<float>(s->InRange(0, 1));
+  if (auto s = node.Find("shininess")) finish.shininess = static_cast<float>(s->Positive());
+
+  const std::optional<JsonNode> texture_node = node.Find("texture");
+  std::optional<TextureSpec> texture;
+  if (texture_node) texture = ParseTexture(*texture_node, ctx);
+  std::map<std::string, TextureSpec> part_textures;
+  if (auto pt = node.Find("part_textures")) {
+    pt->RequireObject();
+    for (const auto& item : pt->json().items()) {
+      const JsonNode part(item.value(), pt->file(), pt->path() + "." + item.key());
+      const bool known = std::any_of(shape_parts.begin(), shape_parts.end(),
+                                     [&](const ShapePart& s) { return s.name == item.key(); });
+      if (!known) {
+        std::string names;
+        for (const ShapePart& s : shape_parts) names += (names.empty() ? "" : ", ") + s.name;
+        part.Fail(fmt::format("this shape has no part '{}' (parts: {})", item.key(),
+                              names.empty() ? "none" : names));
+      }
+      part_textures.emplace(item.key(), ParseTexture(part, ctx));
+    }
+  }
+
+  if (object.shape.kind == Shape::Kind::kMesh) {
+    if (texture) {
+      for (MeshPart& part : mesh_parts) {
+        if (part.mesh.uvs.empty()) {
+          texture_node->Fail(
+              fmt::format("mesh '{}' has no texture coordinates", object.shape.mesh_file.string()));
+        }
+        // Without a physical UV scale, bake for a square of the part's bounding size.
+        Eigen::Vector3f lo = part.mesh.vertices[0], hi = lo;
+        for (const Eigen::Vector3f& v : part.mesh.vertices) {
+          lo = lo.cwiseMin(v);
+          hi = hi.cwiseMax(v);
+        }
+        const double side = std::max(1e-3, static_cast<double>((hi - lo).maxCoeff()));
+        part.material = MakeMaterial(*texture, {side, side}, options);
+      }
+    }
+    for (MeshPart& part : mesh_parts) {
+      part.material.specular = finish.specular;
+      part.material.shininess = finish.shininess;
+    }
+    object.parts = std::move(mesh_parts);
+    return object;
+  }
+
+  if (!texture && part_textures.size() < shape_parts.size()) {
+    node.At("texture");  // throws: missing required field
+  }
+  for (size_t i = 0; i < shape_parts.size(); ++i) {
+    const ShapePart& sp = shape_parts[i];
+    TextureSpec spec;
+    const auto it = part_textures.find(sp.name);
+    if (it != part_textures.end()) {
+      spec = it->second;
+    } else {
+      spec = *texture;
+      // Each part gets its own layout in the same style, like the faces of real packaging.
+      spec.seed = static_cast<int>(
+          (static_cast<long long>(spec.seed) + 7919LL * static_cast<long long>(i)) % INT_MAX);
+    }
+    MeshPart part;
+    part.mesh = sp.mesh;
+    part.material = MakeMaterial(spec, sp.texture_size, options);
+    part.material.specular = finish.specular;
+    part.material.shininess = finish.shininess;
+    object.parts.push_back(std::move(part));
+  }
+  return object;
+}
+
+SceneObject LoadModelFile(const fs::path& file, const fs::path& root,
+                          const SceneLoadOptions& options) {
+  const nlohmann::json json = internal::ReadCheckedJsonFile(file);
+  return ParseObjectModel(JsonNode(json, file.string(), ""), {file, root}, options);
+}
+
+void ParseCamera(const JsonNode& node, Scene& scene) {
+  node.AllowOnly(
+      {"width", "height", "fx", "fy", "cx", "cy", "baseline", "position", "look_at", "noise"});
+  PinholeCamera& cam = scene.rig.camera;
+  cam.width = node.At("width").Integer(16, 16384);
+  cam.height = node.At("height").Integer(16, 16384);
+  cam.fx = node.At("fx").Positive();
+  cam.fy = node.At("fy").Positive();
+  cam.cx = node.At("cx").InRange(-cam.width, 2.0 * cam.width);
+  cam.cy = node.At("cy").InRange(-cam.height, 2.0 * cam.height);
+  scene.rig.baseline = node.At("baseline").Positive();
+  const Eigen::Vector3d position = node.At("position").Vector3();
+  const JsonNode look_at_node = node.At("look_at");
+  const Eigen::Vector3d look_at = look_at_node.Vector3();
+  if ((look_at - position).norm() < 1e-6) {
+    look_at_node.Fail("equals camera.position: no viewing direction");
+  }
+  const Eigen::Isometry3d world_from_cam = LookAt(position, look_at);
+  scene.rig.world_from_cam = world_from_cam;
+  // The table top z = 0 (normal +z, towards the camera side) in the left camera frame.
+  const Eigen::Isometry3d cam_from_world = world_from_cam.inverse();
+  scene.rig.table_plane_in_cam = PlaneFromPointNormal(
+      cam_from_world * Eigen::Vector3d::Zero(), cam_from_world.linear() * Eigen::Vector3d::UnitZ());
+  if (auto noise = node.Find("noise")) {
+    noise->AllowOnly({"sigma", "shot_gain"});
+    scene.noise.sigma = noise->At("sigma").NonNegative();
+    if (auto g = noise->Find("shot_gain")) scene.noise.shot_gain = g->NonNegative();
+  }
+}
+
+void ParseLights(const JsonNode& node, Scene& scene) {
+  for (const JsonNode& l : node.Items(0, 16)) {
+    l.RequireObject();
+    const JsonNode type = l.At("type");
+    const std::string t = type.String();
+    Light light;
+    if (t == "point") {
+      l.AllowOnly({"type", "position", "intensity", "radius"});
+      light.type = Light::Type::kPoint;
+      light.position = l.At("position").Vector3();
+      if (auto r = l.Find("radius")) light.radius = r->NonNegative();
+    } else if (t == "directional") {
+      l.AllowOnly({"type", "direction", "intensity"});
+      light.type = Light::Type::kDirectional;
+      const JsonNode dir = l.At("direction");
+      light.direction = dir.Vector3();
+      if (light.direction.norm() < 1e-9) dir.Fail("zero direction");
+      light.direction.normalize();
+    } else {
+      type.Fail(fmt::format("unknown light type '{}' (expected point or directional)", t));
+    }
+    light.intensity = l.At("intensity").NonNegative();
+    scene.lights.push_back(light);
+  }
+}
+
+void ParseTable(const JsonNode& node, const PathContext& ctx, const SceneLoadOptions& options,
+                Scene& scene) {
+  node.AllowOnly({"size", "texture", "friction", "thickness"});
+  Table& table = scene.table;
+  const std::vector<JsonNode> size = node.At("size").Items(2, 2);
+  table.size = {size[0].Positive(), size[1].Positive()};
+  if (auto f = node.Find("friction")) table.friction = f->InRange(0, 10);
+  if (auto t = node.Find("thickness")) table.thickness = t->Positive();
+  TextureSpec spec;
+  spec.kind = TextureSpec::Kind::kWood;
+  spec.seed = 1;
+  spec.colour = Eigen::Vector3f(0.50f, 0.30f, 0.15f);
+  spec.plank_width = 0.2;
+  if (auto t = node.Find("texture")) spec = ParseTexture(*t, ctx);
+
+  // One quad at z = 0, u along +x, texture top row at +y (far edge seen from the camera).
+  TriangleMesh& m = table.part.mesh;
+  const float hx = static_cast<float>(table.size.x() / 2),
+              hy = static_cast<float>(table.size.y() / 2);
+  m.vertices = {{-hx, -hy, 0}, {hx, -hy, 0}, {hx, hy, 0}, {-hx, hy, 0}};
+  m.normals.assign(4, Eigen::Vector3f::UnitZ());
+  m.uvs = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  table.part.material = MakeMaterial(spec, table.size, options);
+}
+
+}  // namespace
+
+void SceneLoadOptions::Check() const {
+  if (!(texels_per_metre > 0) || !std::isfinite(texels_per_metre)) {
+    throw InputError("--set", "scene.texels_per_metre", "must be a finite number > 0");
+  }
+  if (max_texture_side < 2 || max_texture_side > 16384) {
+    throw InputError("--set", "scene.max_texture_side", "must be in [2, 16384]");
+  }
+  if (round_segments < 8 || round_segments > 4096) {
+    throw InputError("--set", "scene.round_segments", "must be in [8, 4096]");
+  }
+}
+
+double LowestPointZ(const SceneObject& object) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const MeshPart& part : object.parts) {
+    for (const Eigen::Vector3f& v : part.mesh.vertices) {
+      lowest = std::min(lowest, (object.world_from_object * v.cast<double>()).z());
+    }
+  }
+  return lowest;
+}
+
+SceneObject LoadObjectModel(const fs::path& model_file, const SceneLoadOptions& options) {
+  options.Check();
+  const fs::path file = Canonical(model_file);
+  return LoadModelFile(file, options.root.empty() ? DefaultRoot(file) : Canonical(options.root),
+                       options);
+}
+
+Scene LoadScene(const fs::path& scene_file, const SceneLoadOptions& options) {
+  options.Check();
+  const fs::path file = Canonical(scene_file);
+  Scene scene;
+  scene.file = file;
+  scene.root = options.root.empty() ? DefaultRoot(file) : Canonical(options.root);
+  const PathContext ctx{file, scene.root};
+
+  const nlohmann::json json = internal::ReadCheckedJsonFile(file);
+  const JsonNode root(json, file.string(), "");
+  root.AllowOnly({"format", "name", "category", "seed", "camera", "lights", "ambient", "background",
+                  "table", "objects"});
+  const JsonNode format = root.At("format");
+  scene.format = format.String();
+  if (scene.format != kFormat) {
+    format.Fail(
+        fmt::format("unknown format version '{}' (this build reads {})", scene.format, kFormat));
+  }
+  scene.name = root.At("name").String();
+  if (scene.name.empty()) root.At("name").Fail("empty name");
+  scene.category = root.At("category").String();
+  scene.seed = Seed(root.At("seed"));
+  ParseCamera(root.At("camera"), scene);
+  ParseLights(root.At("lights"), scene);
+  if (auto a = root.Find("ambient")) scene.ambient = a->NonNegative();
+  if (auto b = root.Find("background")) scene.background = b->Colour();
+  ParseTable(root.At("table"), ctx, options, scene);
+
+  const JsonNode objects = root.At("objects");
+  if (objects.Items(0).empty()) objects.Fail("a scene needs at least one object");
+  std::map<fs::path, SceneObject> model_cache;  // one bake per model file, shared textures
+  for (const JsonNode& o : objects.Items(1)) {
+    o.AllowOnly({"model", "position", "z", "rpy_deg", "name"});
+    const JsonNode model = o.At("model");
+    SceneObject object;
+    if (model.json().is_string()) {
+      const fs::path model_file = ResolvePath(model, ctx);
+      std::error_code ec;
+      if (!fs::is_regular_file(model_file, ec)) {
+        model.Fail(fmt::format("model file '{}' not found", model_file.string()));
+      }
+      auto it = model_cache.find(model_file);
+      if (it == model_cache.end()) {
+        it = model_cache.emplace(model_file, LoadModelFile(model_file, scene.root, options)).first;
+      }
+      object = it->second;
+      object.model_file = model_file;
+    } else if (model.json().is_object()) {
+      object = ParseObjectModel(model, ctx, options);
+    } else {
+      model.Fail("expected a model file path (string) or an inline model (object)");
+    }
+    if (auto n = o.Find("name")) {
+      object.name = n->String();
+      if (object.name.empty()) n->Fail("empty name");
+    }
+
+    const JsonNode position = o.At("position");
+    const std::vector<JsonNode> xyz = position.Items(2, 3);
+    const double x = xyz[0].Number(), y = xyz[1].Number();
+    const double lift = xyz.size() == 3 ? xyz[2].NonNegative() : 0.0;
+    if (std::abs(x) > scene.table.size.x() / 2 || std::abs(y) > scene.table.size.y() / 2) {
+      position.Fail(fmt::format("({}, {}) is off the table (size {} x {} m)", x, y,
+                                scene.table.size.x(), scene.table.size.y()));
+    }
+    Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+    if (auto r = o.Find("rpy_deg")) rpy = r->Vector3();
+    object.world_from_object = Eigen::Isometry3d::Identity();
+    object.world_from_object.linear() =
+        RotationFromRpy(rpy.x() * kDegToRad, rpy.y() * kDegToRad, rpy.z() * kDegToRad);
+    double z = 0;
+    if (auto zn = o.Find("z")) {
+      if (xyz.size() == 3) {
+        zn->Fail("give either position[2] (lift of the lowest point) or z (frame origin)");
+      }
+      z = zn->Number();
+    } else {
+      z = lift - LowestPointZ(object);  // lowest point on the table (plus the lift)
+    }
+    object.world_from_object.translation() = Eigen::Vector3d(x, y, z);
+    scene.objects.push_back(std::move(object));
+  }
+  return scene;
+}
+
+}  // namespace ecvgrasp
