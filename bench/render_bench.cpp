@@ -37,27 +37,6 @@ void RenderDemoScene(benchmark::State& state, const std::string& name, int spp) 
   state.SetLabel(name);
 }
 
-// Default options (the spp that `ecvgrasp render` uses) on each demo scene.
-void BM_RenderDemo(benchmark::State& state, const std::string& name) {
-  RenderDemoScene(state, name, 0);
-}
-BENCHMARK_CAPTURE(BM_RenderDemo, single_standing, std::string("single_standing"))
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_RenderDemo, single_lying, std::string("single_lying"))
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_RenderDemo, double_apart, std::string("double_apart"))
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_RenderDemo, double_touching, std::string("double_touching"))
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
-
 // How the cost grows with the anti-aliasing sample count.
 void BM_RenderSpp(benchmark::State& state) {
   RenderDemoScene(state, "double_touching", static_cast<int>(state.range(0)));
@@ -69,6 +48,19 @@ BENCHMARK(BM_RenderSpp)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
+
+// Default options (the spp that `ecvgrasp render` uses) on each demo scene.
+const bool kDemoScenesRegistered = [] {
+  for (const char* name : {"single_standing", "single_lying", "double_apart", "double_touching"}) {
+    benchmark::RegisterBenchmark(
+        (std::string("BM_RenderDemo/") + name).c_str(),
+        [name](benchmark::State& state) { RenderDemoScene(state, name, 0); })
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime()
+        ->UseRealTime();
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace ecvgrasp

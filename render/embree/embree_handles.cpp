@@ -95,6 +95,25 @@ unsigned EmbreeScene::AddTriangles(const float* xyz, size_t vertex_count, const 
   return id;
 }
 
+void EmbreeScene::Intersect8(const int* valid, RTCRayHit8& packet) const {
+  for (int i = 0; i < 8; ++i) {
+    packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect8(valid, scene_, &context, &packet);
+}
+
+void EmbreeScene::Occluded8(const int* valid, RTCRay8& rays) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcOccluded8(valid, scene_, &context, &rays);
+}
+
 void EmbreeScene::Commit() {
   rtcCommitScene(scene_);
   device_.Check("rtcCommitScene");

@@ -45,6 +45,12 @@ class EmbreeScene {
                         size_t triangle_count);
   void Commit();
 
+  // Closest hits of a packet of 8 rays (lanes with valid[i] == -1), traced as coherent rays;
+  // the hit fields are reset first, so a miss leaves geomID == RTC_INVALID_GEOMETRY_ID.
+  void Intersect8(const int* valid, RTCRayHit8& packet) const;
+  // Occlusion of a packet of 8 rays: Embree sets tfar to -inf in the lanes that are blocked.
+  void Occluded8(const int* valid, RTCRay8& rays) const;
+
  private:
   EmbreeDevice& device_;
   RTCScene scene_ = nullptr;

@@ -436,14 +436,6 @@ void SetRay(RTCRay8& ray, int i, const Eigen::Vector3f& origin, const Eigen::Vec
   ray.flags[i] = 0;
 }
 
-void ClearHits(RTCHit8& hit) {
-  for (int i = 0; i < kLanes; ++i) {
-    hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
-    hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-  }
-}
-
 void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uint64_t* keys,
                           Eigen::Vector3f* sums) const {
   const int spp = options_.samples_per_pixel;
@@ -467,11 +459,7 @@ void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uin
     SetRay(packet.ray, i, origin, Eigen::Vector3f((u - cx) * inv_fx, (v - cy) * inv_fy, 1.0f),
            std::numeric_limits<float>::infinity());
   }
-  ClearHits(packet.hit);
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect8(valid, rtc_scene_.get(), &context, &packet);
+  rtc_scene_.Intersect8(valid, packet);
 
   std::array<SurfacePoint, kLanes> points;
   std::array<Eigen::Vector3f, kLanes> radiance;
@@ -512,10 +500,7 @@ void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uin
       SetRay(shadow, i, shadow_origin, shadow_dir, tfar);
     }
     if (!any) continue;
-    RTCIntersectContext shadow_context;
-    rtcInitIntersectContext(&shadow_context);
-    shadow_context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcOccluded8(shadow_valid, rtc_scene_.get(), &shadow_context, &shadow);
+    rtc_scene_.Occluded8(shadow_valid, shadow);
     for (int i = 0; i < count; ++i) {
       // Embree sets tfar to -inf where something blocks the ray.
       if (shadow_valid[i] && shadow.tfar[i] >= 0.0f) radiance[i] += contribution[i];
@@ -534,11 +519,7 @@ void Tracer::GroundTruthColumns(int row, int first, int count, StereoFrame& fram
     SetRay(packet.ray, i, Eigen::Vector3f::Zero(), camera_.RayZ1(col, row).cast<float>(),
            std::numeric_limits<float>::infinity());
   }
-  ClearHits(packet.hit);
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect8(valid, rtc_scene_.get(), &context, &packet);
+  rtc_scene_.Intersect8(valid, packet);
 
   float* depth = frame.gt.depth.ptr<float>(row);
   std::uint16_t* ids = frame.gt.ids.ptr<std::uint16_t>(row);
