@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: MIT
 # ECV edge branch: 2D edge primitives, stereo matching, 3D line segments, contours, relations.
-ecvgrasp_library(ecv_edges SOURCES primitives.cpp
-                 DEPS ecv_stereo ecv_io ecv_geometry ${OpenCV_LIBS})
+ecvgrasp_library(ecv_edges SOURCES primitives.cpp matching.cpp contours.cpp relations.cpp
+                         edge_branch.cpp
+                 DEPS ecv_stereo ecv_io ecv_geometry ${OpenCV_LIBS} Threads::Threads)

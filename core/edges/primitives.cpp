@@ -103,9 +103,51 @@ Eigen::Vector3f SampleColour(const cv::Mat& rgb, const Eigen::Vector2d& centre,
 
 struct Candidate {
   float amplitude;
-  float x, y;  // sub-pixel position
-  int px, py;  // pixel it was found at
+  float x, y;         // sub-pixel position
+  int px, py;         // pixel it was found at
+  float orientation;  // rad, structure-tensor orientation at the pixel
 };
+
+// Orientation from a total-least-squares line through the sub-pixel edge points (the
+// non-maximum-suppression candidates) within `radius` of `centre` that lie on the primitive's
+// line and share its orientation. Averaging the positions of ~2 * radius points along the edge
+// is several times more accurate under noise than the local structure tensor, and the 3D
+// direction from two back-projected planes amplifies 2D orientation errors.
+double RefineOrientation(const std::vector<std::vector<Candidate>>& per_row,
+                         const Eigen::Vector2d& centre, double orientation, double radius) {
+  const Eigen::Vector2d t(std::cos(orientation), std::sin(orientation));
+  const Eigen::Vector2d n(-t.y(), t.x());
+  const int y0 = std::max(0, static_cast<int>(std::floor(centre.y() - radius)));
+  const int y1 = std::min(static_cast<int>(per_row.size()) - 1,
+                          static_cast<int>(std::ceil(centre.y() + radius)));
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> pts;
+  for (int y = y0; y <= y1; ++y) {
+    for (const Candidate& c : per_row[y]) {
+      const Eigen::Vector2d d = Eigen::Vector2d(c.x, c.y) - centre;
+      if (d.squaredNorm() > radius * radius) continue;
+      if (std::abs(d.dot(n)) > 1.0 + 0.15 * std::abs(d.dot(t))) continue;
+      const double co = std::cos(c.orientation - orientation);
+      if (std::abs(co) < std::cos(20 * kPi / 180)) continue;
+      pts.push_back(d);
+      mean += d;
+    }
+  }
+  if (pts.size() < 5) return orientation;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& d : pts) cov += (d - mean) * (d - mean).transpose();
+  // Major axis of a 2x2 covariance: half the angle of (cxx - cyy, 2 cxy).
+  double o = 0.5 * std::atan2(2 * cov(0, 1), cov(0, 0) - cov(1, 1));
+  // Only accept a fit that is actually elongated along the edge.
+  const double tr = cov.trace(), det = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
+  const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+  const double l_max = tr / 2 + disc, l_min = tr / 2 - disc;
+  if (!(l_max > 9 * std::max(l_min, 1e-12))) return orientation;
+  if (o < 0) o += kPi;
+  if (o >= kPi) o -= kPi;
+  return o;
+}
 
 }  // namespace
 
@@ -157,6 +199,7 @@ void PrimitiveOptions::Check() const {
   if (!(length > 0 && length <= 100)) fail("length", "must be in (0, 100] px");
   if (!(colour_offset > 0 && colour_offset <= 30)) fail("colour_offset", "must be in (0, 30] px");
   if (!(border >= 0 && border <= 200)) fail("border", "must be in [0, 200] px");
+  if (!(line_fit_radius > 0 && line_fit_radius <= 50)) fail("line_fit_radius", "must be in (0, 50] px");
   if (!(full_confidence_amplitude > 0)) fail("full_confidence_amplitude", "must be > 0");
 }
 
@@ -306,6 +349,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
   const double length = options.length * scale;
   const double offset = std::max(1.0, options.colour_offset * scale);
   const int border = std::max(1, static_cast<int>(std::ceil(options.border * scale)));
+  const double line_fit_radius = std::max(2.0, options.line_fit_radius * scale);
   if (bgr.cols <= 2 * border + 2 || bgr.rows <= 2 * border + 2) {
     throw InputError("image", "", fmt::format("image {}x{} too small", bgr.cols, bgr.rows));
   }
@@ -334,7 +378,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
         double t = denom < -1e-9 ? 0.5 * (lm - lp) / denom : 0.0;
         t = std::clamp(t, -0.5, 0.5);
         per_row[y].push_back(Candidate{a0, static_cast<float>(x + t * nx),
-                                       static_cast<float>(y + t * ny), x, y});
+                                       static_cast<float>(y + t * ny), x, y, o[x]});
       }
     }
   });
@@ -379,6 +423,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
     p.coherence = m.coherence.at<float>(c.py, c.px);
     p.kind = kind;
     p.length = length;
+    p.orientation = RefineOrientation(per_row, p.position, p.orientation, line_fit_radius);
     p.phase = PhaseAt(m, p.position, p.orientation);
     p.confidence = std::min(1.0, p.amplitude / options.full_confidence_amplitude) *
                    std::clamp(p.coherence, 0.0, 1.0);

@@ -57,6 +57,8 @@ struct PrimitiveOptions {
   double length = 7.0;            // px at reference width: length of a primitive's segment
   double colour_offset = 3.0;     // px at reference width: colour samples beside the edge
   double border = 6.0;            // px at reference width: no primitives closer to the border
+  double line_fit_radius = 8.0;   // px at reference width: orientation from a line fit to the
+                                  // sub-pixel edge points within this radius
   double full_confidence_amplitude = 0.15;  // step contrast at which amplitude confidence is 1
   bool keep_i2d = true;           // also place primitives at i2D points (shown, not matched)
 
@@ -72,6 +74,7 @@ struct PrimitiveOptions {
     v("length", length, "px at reference width: segment length of a primitive");
     v("colour_offset", colour_offset, "px at reference width: colour sample offset from edge");
     v("border", border, "px at reference width: margin without primitives");
+    v("line_fit_radius", line_fit_radius, "px at reference width: orientation line-fit radius");
     v("full_confidence_amplitude", full_confidence_amplitude,
       "step contrast at which amplitude confidence reaches 1");
     v("keep_i2d", keep_i2d, "also place primitives at i2D points");

@@ -90,6 +90,17 @@ StereoFrame LoadStereoPair(const fs::path& left, const fs::path& right, const fs
   if (c.rectified) return ReadRectifiedPair(left, right, calib);
   const cv::Mat l = ReadColourImage(left, "--left");
   const cv::Mat r = ReadColourImage(right, "--right");
+  if (l.size() != r.size()) {
+    throw InputError("--right", right.string(),
+                     fmt::format("image size {}x{} differs from the left image's {}x{}", r.cols,
+                                 r.rows, l.cols, l.rows));
+  }
+  if (l.size() != c.image_size) {
+    throw InputError("--left", left.string(),
+                     fmt::format("image size {}x{} differs from the calibration's {}x{} ({})",
+                                 l.cols, l.rows, c.image_size.width, c.image_size.height,
+                                 calib.string()));
+  }
   return RectifyPair(l, r, c, calib);
 }
 

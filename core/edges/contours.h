@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+// Contours: 3D line segments linked by proximity, collinearity / co-circularity and colour,
+// chained into ordered contours with a fitted 3D polyline (DESIGN section 5, "Contours").
+#pragma once
+
+#include <ostream>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/edges/matching.h"
+
+namespace ecvgrasp {
+
+struct ContourId {
+  int value = -1;
+  bool operator==(const ContourId& o) const { return value == o.value; }
+  bool operator!=(const ContourId& o) const { return value != o.value; }
+  bool operator<(const ContourId& o) const { return value < o.value; }
+};
+std::ostream& operator<<(std::ostream& os, const ContourId& id);
+
+// An ordered chain of 3D line segments (left camera frame, metres). Sides follow the chain
+// direction as seen in the left image: "left" is at -n for the image tangent t of
+// first -> last and n = (-t.y, t.x), the convention of EdgePrimitive2D.
+struct Contour {
+  ContourId id;
+  std::vector<int> segments;             // indices into the segments, in chain order
+  std::vector<Eigen::Vector3d> points;   // m, the segments' positions in chain order
+  std::vector<Eigen::Vector3d> polyline; // m, Douglas-Peucker simplification of `points`
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();      // m, mean of the points
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit principal axis, first -> last
+  double length = 0;      // m, along the polyline
+  double confidence = 0;  // [0, 1], mean segment confidence
+  Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();    // linear RGB, mean per side
+  Eigen::Vector3f colour_middle = Eigen::Vector3f::Zero();
+  Eigen::Vector3f colour_right = Eigen::Vector3f::Zero();
+
+  bool operator==(const Contour& o) const;
+};
+std::ostream& operator<<(std::ostream& os, const Contour& c);
+
+struct ContourOptions {
+  // Distances are in units of the segments' own length (the fixed 2D primitive length
+  // back-projected at their depth), so they scale with depth and image size. Angles are
+  // measured in the left image, where orientations are accurate.
+  double max_link_distance = 3.5;   // segment lengths: farthest neighbour to link (3D distance)
+  double max_link_angle = 20.0;     // deg: between each 2D tangent and the connecting vector
+  double max_direction_change = 30.0;  // deg: between the two 2D tangents
+  double max_colour_distance = 25.0;   // Delta E: on the better-matching side
+  int min_segments = 4;                // shorter chains are not contours
+  double polyline_tolerance = 0.3;     // segment lengths: Douglas-Peucker tolerance
+  int refine_half_window = 3;          // segments: contour neighbours on each side whose
+                                       // positions re-estimate a segment's direction (0 = off)
+
+  template <class V>
+  void Visit(V&& v) {
+    v("max_link_distance", max_link_distance, "segment lengths: farthest linked neighbour");
+    v("max_link_angle", max_link_angle, "deg: direction vs connecting vector");
+    v("max_direction_change", max_direction_change, "deg: between linked directions");
+    v("max_colour_distance", max_colour_distance, "Delta E: side colour similarity");
+    v("min_segments", min_segments, "segments: minimum contour size");
+    v("polyline_tolerance", polyline_tolerance, "segment lengths: polyline tolerance");
+    v("refine_half_window", refine_half_window, "segments: direction refinement half window");
+  }
+  void Check() const;  // throws InputError("--set", "contours.<field>", ...)
+};
+
+// Groups segments into contours; ids are 0, 1, ... in output order (longest first).
+std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
+                                   const ContourOptions& options);
+
+// Re-estimates the direction of every segment in a contour from the 3D positions of its
+// neighbours along the contour (principal axis of up to 2 * refine_half_window + 1 points):
+// positions are far better conditioned than the stereo direction. `direction_stereo` is kept.
+void RefineAlongContours(const std::vector<Contour>& contours, const ContourOptions& options,
+                         std::vector<LineSegment3D>& segments);
+
+// Douglas-Peucker simplification of an ordered 3D point chain (keeps both ends).
+std::vector<Eigen::Vector3d> SimplifyPolyline(const std::vector<Eigen::Vector3d>& points,
+                                              double tolerance);
+
+}  // namespace ecvgrasp

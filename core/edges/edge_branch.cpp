@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: MIT
+#include "core/edges/edge_branch.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "core/common/errors.h"
+
+namespace ecvgrasp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json Vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json PrimitiveJson(const EdgePrimitive2D& p) {
+  return {{"position", {p.position.x(), p.position.y()}},
+          {"orientation", p.orientation},
+          {"phase", p.phase},
+          {"amplitude", p.amplitude},
+          {"coherence", p.coherence},
+          {"confidence", p.confidence},
+          {"length", p.length},
+          {"kind", ToString(p.kind)},
+          {"colour_left", Vec(p.colour_left)},
+          {"colour_middle", Vec(p.colour_middle)},
+          {"colour_right", Vec(p.colour_right)}};
+}
+
+}  // namespace
+
+void EdgeBranchOptions::Check() const {
+  primitives.Check();
+  matching.Check();
+  contours.Check();
+  relations.Check();
+}
+
+std::vector<std::string> EdgeStageNames() { return {"primitives", "matching", "contours", "relations"}; }
+
+void ApplyEdgeOverrides(std::vector<OptionOverride>& overrides, EdgeBranchOptions& options) {
+  ApplyOverrides("primitives", overrides, options.primitives);
+  ApplyOverrides("matching", overrides, options.matching);
+  ApplyOverrides("contours", overrides, options.contours);
+  ApplyOverrides("relations", overrides, options.relations);
+  options.Check();
+}
+
+nlohmann::json EdgeOptionsToJson(const EdgeBranchOptions& options) {
+  return {{"primitives", OptionsToJson(options.primitives)},
+          {"matching", OptionsToJson(options.matching)},
+          {"contours", OptionsToJson(options.contours)},
+          {"relations", OptionsToJson(options.relations)}};
+}
+
+EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions& options) {
+  options.Check();
+  if (frame.left.empty()) throw InputError("--left", "", "empty image");
+  if (frame.right.empty()) throw InputError("--right", "", "empty image");
+  if (frame.left.size() != frame.right.size()) {
+    throw InputError("--right", "",
+                     fmt::format("image size {}x{} differs from the left image's {}x{}",
+                                 frame.right.cols, frame.right.rows, frame.left.cols,
+                                 frame.left.rows));
+  }
+  if (frame.left.cols != frame.rig.camera.width || frame.left.rows != frame.rig.camera.height) {
+    throw InputError("--left", "",
+                     fmt::format("image size {}x{} differs from the calibration's {}x{}",
+                                 frame.left.cols, frame.left.rows, frame.rig.camera.width,
+                                 frame.rig.camera.height));
+  }
+  EdgeBranchResult r;
+  auto t0 = std::chrono::steady_clock::now();
+  // The two images are independent: the right one on a second thread.
+  std::exception_ptr right_error;
+  std::thread right_thread([&] {
+    try {
+      r.right = ExtractPrimitives(frame.right, options.primitives);
+    } catch (...) {
+      right_error = std::current_exception();
+    }
+  });
+  try {
+    r.left = ExtractPrimitives(frame.left, options.primitives);
+  } catch (...) {
+    right_thread.join();
+    throw;
+  }
+  right_thread.join();
+  if (right_error) std::rethrow_exception(right_error);
+  r.timings.primitives_ms = MsSince(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  r.segments = MatchPrimitives(r.left, r.right, frame.rig, options.matching);
+  r.timings.matching_ms = MsSince(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  r.contours = BuildContours(r.segments, options.contours);
+  RefineAlongContours(r.contours, options.contours, r.segments);
+  r.timings.contours_ms = MsSince(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  r.contour_pairs = FindContourPairs(r.contours, frame.rig, options.relations);
+  r.timings.relations_ms = MsSince(t0);
+  return r;
+}
+
+nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& r) {
+  nlohmann::json left = nlohmann::json::array(), right = nlohmann::json::array();
+  for (const auto& p : r.left) left.push_back(PrimitiveJson(p));
+  for (const auto& p : r.right) right.push_back(PrimitiveJson(p));
+  nlohmann::json segments = nlohmann::json::array();
+  for (const auto& s : r.segments) {
+    segments.push_back({{"position", Vec(s.position)},
+                        {"direction", Vec(s.direction)},
+                        {"length", s.length},
+                        {"disparity", s.disparity},
+                        {"confidence", s.confidence},
+                        {"phase", s.phase},
+                        {"left_primitive", s.left_index},
+                        {"right_primitive", s.right_index},
+                        {"colour_left", Vec(s.colour_left)},
+                        {"colour_middle", Vec(s.colour_middle)},
+                        {"colour_right", Vec(s.colour_right)}});
+  }
+  nlohmann::json contours = nlohmann::json::array();
+  for (const auto& c : r.contours) {
+    nlohmann::json poly = nlohmann::json::array();
+    for (const auto& p : c.polyline) poly.push_back(Vec(p));
+    contours.push_back({{"id", c.id.value},
+                        {"segments", c.segments},
+                        {"polyline", poly},
+                        {"centre", Vec(c.centre)},
+                        {"direction", Vec(c.direction)},
+                        {"length", c.length},
+                        {"confidence", c.confidence},
+                        {"colour_left", Vec(c.colour_left)},
+                        {"colour_middle", Vec(c.colour_middle)},
+                        {"colour_right", Vec(c.colour_right)}});
+  }
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& p : r.contour_pairs) {
+    pairs.push_back({{"a", p.a.value},
+                     {"b", p.b.value},
+                     {"coplanarity_angle_deg", p.coplanarity_angle * 180 / kPi},
+                     {"colour_distance", p.colour_distance},
+                     {"normal", Vec(p.normal)}});
+  }
+  return {{"primitives2d", {{"left", left}, {"right", right}}},
+          {"segments3d", segments},
+          {"contours", contours},
+          {"contour_pairs", pairs}};
+}
+
+}  // namespace ecvgrasp

@@ -1,0 +1,263 @@
+// SPDX-License-Identifier: MIT
+#include "core/edges/matching.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/common/errors.h"
+#include "core/geometry/colour.h"
+
+namespace ecvgrasp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+// What matching needs of a primitive, with its colours in CIELAB once.
+struct Feature {
+  const EdgePrimitive2D* p = nullptr;
+  int index = -1;
+  Eigen::Vector3f lab_left, lab_middle, lab_right;
+};
+
+std::vector<Feature> Features(const std::vector<EdgePrimitive2D>& primitives) {
+  std::vector<Feature> out;
+  for (size_t i = 0; i < primitives.size(); ++i) {
+    const EdgePrimitive2D& p = primitives[i];
+    if (p.kind != IntrinsicDimension::kI1D) continue;
+    out.push_back(Feature{&p, static_cast<int>(i), LinearRgbToLab(p.colour_left),
+                          LinearRgbToLab(p.colour_middle), LinearRgbToLab(p.colour_right)});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Feature& a, const Feature& b) { return a.p->position.y() < b.p->position.y(); });
+  return out;
+}
+
+double AngleDifference(double a, double b) {
+  double d = std::fmod(std::abs(a - b), 2 * kPi);
+  return d > kPi ? 2 * kPi - d : d;
+}
+
+// x where the line of primitive q crosses row y; false when q is (nearly) horizontal or its
+// segment does not reach the row within the tolerance.
+bool CrossRow(const EdgePrimitive2D& q, double y, double row_tolerance, double min_sin,
+              double* x) {
+  const double s = std::sin(q.orientation), c = std::cos(q.orientation);
+  if (std::abs(s) < min_sin) return false;
+  const double half_extent = 0.5 * q.length * std::abs(s);
+  if (std::abs(y - q.position.y()) > half_extent + row_tolerance) return false;
+  *x = q.position.x() + (y - q.position.y()) / s * c;
+  return true;
+}
+
+struct Score {
+  double cost = std::numeric_limits<double>::infinity();
+  bool flipped = false;  // the second primitive's tangent points against the first's
+};
+
+// Similarity of a left and a right primitive; infinite cost when a gate fails.
+Score Compare(const Feature& a, const Feature& b, const MatchingOptions& o) {
+  Score s;
+  const double raw = std::abs(a.p->orientation - b.p->orientation);
+  s.flipped = raw > kPi / 2;
+  const double d_orient = OrientationDifference(a.p->orientation, b.p->orientation);
+  if (d_orient > o.max_orientation_difference * kDeg) return s;
+  // With the tangent flipped, the normal flips: phase changes sign and the sides swap.
+  const double phase_b = s.flipped ? -b.p->phase : b.p->phase;
+  const double d_phase = AngleDifference(a.p->phase, phase_b);
+  if (d_phase > o.max_phase_difference) return s;
+  const Eigen::Vector3f& bl = s.flipped ? b.lab_right : b.lab_left;
+  const Eigen::Vector3f& br = s.flipped ? b.lab_left : b.lab_right;
+  const double e_left = (a.lab_left - bl).norm();
+  const double e_right = (a.lab_right - br).norm();
+  const double e_mid = (a.lab_middle - b.lab_middle).norm();
+  const double e_best = std::min(e_left, e_right), e_worst = std::max(e_left, e_right);
+  if (e_best > o.max_colour_distance) return s;
+  // At an occluding edge one side shows different background in the two views: the worse
+  // side counts only half.
+  const double e_colour = (e_mid + e_best + 0.5 * e_worst) / 2.5;
+  s.cost = o.orientation_weight * d_orient / (10 * kDeg) + o.phase_weight * d_phase / 0.5 +
+           o.colour_weight * e_colour / 10.0;
+  return s;
+}
+
+struct Best {
+  int feature = -1;  // index into the other side's features
+  double cost = std::numeric_limits<double>::infinity();
+  double disparity = 0;
+  double x_other = 0;  // the other primitive's line at this primitive's row
+  bool flipped = false;
+  double second_cost = std::numeric_limits<double>::infinity();
+};
+
+// Best candidate on the other side for feature `f` (left when `f_is_left`).
+Best FindBest(const Feature& f, bool f_is_left, const std::vector<Feature>& others,
+              double max_half_extent, double d_min, double d_max, const MatchingOptions& o,
+              double min_sin) {
+  Best best;
+  const double y = f.p->position.y();
+  auto lo = std::lower_bound(others.begin(), others.end(), y - max_half_extent,
+                             [](const Feature& a, double v) { return a.p->position.y() < v; });
+  struct Cand {
+    int idx;
+    double cost, disparity, x;
+    bool flipped;
+  };
+  std::vector<Cand> cands;
+  for (auto it = lo; it != others.end() && it->p->position.y() <= y + max_half_extent; ++it) {
+    double x = 0;
+    if (!CrossRow(*it->p, y, o.row_tolerance, min_sin, &x)) continue;
+    const double d = f_is_left ? f.p->position.x() - x : x - f.p->position.x();
+    if (d < d_min || d > d_max) continue;
+    const Score s = f_is_left ? Compare(f, *it, o) : Compare(*it, f, o);
+    if (!std::isfinite(s.cost)) continue;
+    cands.push_back(Cand{static_cast<int>(it - others.begin()), s.cost, d, x, s.flipped});
+  }
+  for (const Cand& c : cands) {
+    if (c.cost < best.cost) {
+      best.feature = c.idx;
+      best.cost = c.cost;
+      best.disparity = c.disparity;
+      best.x_other = c.x;
+      best.flipped = c.flipped;
+    }
+  }
+  if (best.feature < 0) return best;
+  for (const Cand& c : cands) {
+    if (std::abs(c.disparity - best.disparity) > o.distinct_disparity) {
+      best.second_cost = std::min(best.second_cost, c.cost);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double OrientationDifference(double a, double b) {
+  double d = std::fmod(std::abs(a - b), kPi);
+  return std::min(d, kPi - d);
+}
+
+bool LineSegment3D::operator==(const LineSegment3D& o) const {
+  return position == o.position && direction == o.direction &&
+         direction_stereo == o.direction_stereo && position_left == o.position_left &&
+         orientation_left == o.orientation_left && length == o.length &&
+         disparity == o.disparity && confidence == o.confidence && left_index == o.left_index &&
+         right_index == o.right_index && colour_left == o.colour_left &&
+         colour_middle == o.colour_middle && colour_right == o.colour_right && phase == o.phase;
+}
+
+std::ostream& operator<<(std::ostream& os, const LineSegment3D& s) {
+  return os << fmt::format(
+             "LineSegment3D{{at ({:.4f}, {:.4f}, {:.4f}) m, direction ({:.3f}, {:.3f}, {:.3f}), "
+             "disparity {:.2f} px, confidence {:.2f}, left {} right {}}}",
+             s.position.x(), s.position.y(), s.position.z(), s.direction.x(), s.direction.y(),
+             s.direction.z(), s.disparity, s.confidence, s.left_index, s.right_index);
+}
+
+void MatchingOptions::Check() const {
+  auto fail = [](const char* field, const std::string& what) {
+    throw InputError("--set", std::string("matching.") + field, what);
+  };
+  if (!(z_min > 0)) fail("z_min", "must be > 0 m");
+  if (!(z_max > z_min)) fail("z_max", "must be > z_min");
+  if (!(row_tolerance >= 0 && row_tolerance <= 10)) fail("row_tolerance", "must be in [0, 10] px");
+  if (!(min_epipolar_angle >= 0 && min_epipolar_angle < 80)) {
+    fail("min_epipolar_angle", "must be in [0, 80) deg");
+  }
+  if (!(max_orientation_difference > 0 && max_orientation_difference <= 90)) {
+    fail("max_orientation_difference", "must be in (0, 90] deg");
+  }
+  if (!(max_phase_difference > 0 && max_phase_difference <= kPi)) {
+    fail("max_phase_difference", "must be in (0, pi] rad");
+  }
+  if (!(max_colour_distance > 0)) fail("max_colour_distance", "must be > 0");
+  if (!(orientation_weight >= 0)) fail("orientation_weight", "must be >= 0");
+  if (!(phase_weight >= 0)) fail("phase_weight", "must be >= 0");
+  if (!(colour_weight >= 0)) fail("colour_weight", "must be >= 0");
+  if (!(ratio > 0 && ratio <= 1)) fail("ratio", "must be in (0, 1]");
+  if (!(distinct_disparity >= 0)) fail("distinct_disparity", "must be >= 0 px");
+  if (!(lr_tolerance >= 0)) fail("lr_tolerance", "must be >= 0 px");
+  if (!(min_confidence >= 0 && min_confidence <= 1)) fail("min_confidence", "must be in [0, 1]");
+}
+
+std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& left,
+                                           const std::vector<EdgePrimitive2D>& right,
+                                           const StereoRig& rig, const MatchingOptions& options) {
+  options.Check();
+  const std::vector<Feature> fl = Features(left), fr = Features(right);
+  const double d_min = rig.DisparityFromDepth(options.z_max);
+  const double d_max = rig.DisparityFromDepth(options.z_min);
+  const double min_sin = std::sin(options.min_epipolar_angle * kDeg);
+  // Primitives on the other side may be slightly more horizontal than the gate on this side.
+  const double other_min_sin = std::sin(0.5 * options.min_epipolar_angle * kDeg);
+  double max_length = 0;
+  for (const auto& p : left) max_length = std::max(max_length, p.length);
+  for (const auto& p : right) max_length = std::max(max_length, p.length);
+  const double half_extent = 0.5 * max_length + options.row_tolerance;
+  const PinholeCamera& cam = rig.camera;
+
+  std::vector<LineSegment3D> out;
+  for (const Feature& f : fl) {
+    const EdgePrimitive2D& p = *f.p;
+    const double sin_o = std::abs(std::sin(p.orientation));
+    if (sin_o < min_sin) continue;  // nearly parallel to the epipolar lines: ambiguous
+    const Best fwd = FindBest(f, true, fr, half_extent, d_min, d_max, options, other_min_sin);
+    if (fwd.feature < 0) continue;
+    if (std::isfinite(fwd.second_cost) && !(fwd.cost < options.ratio * fwd.second_cost)) continue;
+    // Left-right consistency: the right primitive's best left match gives the same disparity.
+    const Feature& g = fr[fwd.feature];
+    const Best back = FindBest(g, false, fl, half_extent, d_min, d_max, options, other_min_sin);
+    if (back.feature < 0 || std::abs(back.disparity - fwd.disparity) > options.lr_tolerance) {
+      continue;
+    }
+    const EdgePrimitive2D& q = *g.p;
+
+    LineSegment3D s;
+    s.disparity = fwd.disparity;
+    s.position = rig.Triangulate(p.position.x(), p.position.y(), fwd.disparity);
+    // Direction: intersection of the planes through each camera centre and its 2D line. Both
+    // rectified cameras share K and orientation, so plane normals are ray cross products.
+    const Eigen::Vector2d tl = p.Tangent();
+    Eigen::Vector2d tr = q.Tangent();
+    if (fwd.flipped) tr = -tr;
+    const Eigen::Vector2d ql(fwd.x_other, p.position.y());
+    const Eigen::Vector3d nl = cam.RayZ1(p.position.x() - tl.x(), p.position.y() - tl.y())
+                                   .cross(cam.RayZ1(p.position.x() + tl.x(), p.position.y() + tl.y()));
+    const Eigen::Vector3d nr =
+        cam.RayZ1(ql.x() - tr.x(), ql.y() - tr.y()).cross(cam.RayZ1(ql.x() + tr.x(), ql.y() + tr.y()));
+    Eigen::Vector3d dir = nl.cross(nr);
+    if (dir.norm() < 1e-12) continue;
+    dir.normalize();
+    const Eigen::Vector3d ahead = s.position + 0.01 * s.position.z() * dir;
+    if (ahead.z() > 0 && (cam.Project(ahead) - p.position).dot(tl) < 0) dir = -dir;
+    s.direction = dir;
+    s.direction_stereo = dir;
+    s.position_left = p.position;
+    s.orientation_left = p.orientation;
+    s.length = p.length * s.position.z() / cam.fx;
+    s.left_index = f.index;
+    s.right_index = g.index;
+    s.phase = p.phase;
+    const Eigen::Vector3f& rl = fwd.flipped ? q.colour_right : q.colour_left;
+    const Eigen::Vector3f& rr = fwd.flipped ? q.colour_left : q.colour_right;
+    s.colour_left = 0.5f * (p.colour_left + rl);
+    s.colour_middle = 0.5f * (p.colour_middle + q.colour_middle);
+    s.colour_right = 0.5f * (p.colour_right + rr);
+    // Confidence: the weaker primitive, the match quality, the uniqueness margin and the
+    // angle to the epipolar lines (disparity error grows as 1 / sin of it).
+    const double quality = std::exp(-0.5 * fwd.cost);
+    const double margin =
+        std::isfinite(fwd.second_cost) ? std::clamp(1 - fwd.cost / fwd.second_cost, 0.0, 1.0) : 1;
+    const double epipolar = std::clamp((sin_o - min_sin) / (1 - min_sin) * 2 + 0.3, 0.0, 1.0);
+    s.confidence = std::min(p.confidence, q.confidence) * quality * (0.5 + 0.5 * margin) * epipolar;
+    if (s.confidence < options.min_confidence) continue;
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace ecvgrasp

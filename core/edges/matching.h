@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// Stereo matching of 2D edge primitives along rectified rows and 3D line segments
+// (DESIGN section 5, "Stereo matching and 3D line segments").
+#pragma once
+
+#include <ostream>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/edges/primitives.h"
+#include "core/geometry/camera.h"
+
+namespace ecvgrasp {
+
+// A matched pair of primitives, reconstructed in the left camera frame (metres).
+struct LineSegment3D {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();   // m, left camera frame
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit; projects onto the left
+                                                         // primitive's tangent (same sense)
+  // The direction from the two back-projected planes alone. `direction` starts equal to it and
+  // is re-estimated along the segment's contour when it joins one (RefineAlongContours): with
+  // a 12 cm baseline at 0.6 m the two planes meet at only a few degrees, so a 0.5 deg 2D
+  // orientation error can tilt the stereo direction by 5-10 deg.
+  Eigen::Vector3d direction_stereo = Eigen::Vector3d::UnitX();
+  Eigen::Vector2d position_left = Eigen::Vector2d::Zero();  // px, the left primitive's position
+  double orientation_left = 0;  // rad in [0, pi), the left primitive's orientation
+  double length = 0;     // m, the 2D segment length back-projected at the segment's depth
+  double disparity = 0;  // px, u_left - u_right at the left primitive's row
+  double confidence = 0;  // [0, 1]
+  int left_index = -1;    // index into the left primitives
+  int right_index = -1;   // index into the right primitives
+  Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();    // linear RGB, left primitive's sides
+  Eigen::Vector3f colour_middle = Eigen::Vector3f::Zero();  // (mean of both images' samples)
+  Eigen::Vector3f colour_right = Eigen::Vector3f::Zero();
+  double phase = 0;  // rad, the left primitive's phase
+
+  bool operator==(const LineSegment3D& o) const;
+};
+std::ostream& operator<<(std::ostream& os, const LineSegment3D& s);
+
+struct MatchingOptions {
+  double z_min = 0.3;  // m: nearest depth of the working volume (largest disparity)
+  double z_max = 1.5;  // m: farthest depth (smallest disparity)
+  double row_tolerance = 1.0;  // px: a right primitive's segment must cross the left row +- this
+  double min_epipolar_angle = 12.0;  // deg: primitives closer to horizontal are not matched
+  double max_orientation_difference = 25.0;  // deg: hard gate between left and right
+  double max_phase_difference = 1.2;         // rad: hard gate
+  double max_colour_distance = 30.0;         // CIELAB Delta E: gate on the better-matching side
+  double orientation_weight = 1.0;  // cost per 10 deg of orientation difference
+  double phase_weight = 1.0;        // cost per 0.5 rad of phase difference
+  double colour_weight = 1.0;       // cost per 10 Delta E
+  double ratio = 0.8;               // uniqueness: best cost < ratio * second best
+  double distinct_disparity = 1.5;  // px: candidates closer than this in disparity are the same
+  double lr_tolerance = 1.0;        // px: left-right consistency of the disparity
+  double min_confidence = 0.05;     // [0,1]: segments below it are dropped
+
+  template <class V>
+  void Visit(V&& v) {
+    v("z_min", z_min, "m: nearest depth of the working volume");
+    v("z_max", z_max, "m: farthest depth of the working volume");
+    v("row_tolerance", row_tolerance, "px: row tolerance of the rectified pair");
+    v("min_epipolar_angle", min_epipolar_angle, "deg: min angle between edge and epipolar line");
+    v("max_orientation_difference", max_orientation_difference, "deg: left-right orientation gate");
+    v("max_phase_difference", max_phase_difference, "rad: left-right phase gate");
+    v("max_colour_distance", max_colour_distance, "Delta E: colour gate (better side)");
+    v("orientation_weight", orientation_weight, "cost per 10 deg orientation difference");
+    v("phase_weight", phase_weight, "cost per 0.5 rad phase difference");
+    v("colour_weight", colour_weight, "cost per 10 Delta E colour difference");
+    v("ratio", ratio, "uniqueness ratio test: best < ratio * second");
+    v("distinct_disparity", distinct_disparity, "px: competing candidates differ at least this");
+    v("lr_tolerance", lr_tolerance, "px: left-right consistency tolerance");
+    v("min_confidence", min_confidence, "[0,1]: minimum segment confidence");
+  }
+  void Check() const;  // throws InputError("--set", "matching.<field>", ...)
+};
+
+// Matches left to right primitives (only i1D ones) and reconstructs 3D line segments.
+// The right primitive's position is re-estimated on the left primitive's row (its line
+// intersected with that row), so a slanted edge's disparity does not depend on where along the
+// edge the two sparse samplings happened to fall.
+std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& left,
+                                           const std::vector<EdgePrimitive2D>& right,
+                                           const StereoRig& rig, const MatchingOptions& options);
+
+// Difference of two primitive orientations in [0, pi/2], rad.
+double OrientationDifference(double a, double b);
+
+}  // namespace ecvgrasp

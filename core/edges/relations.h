@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// Contour relations: coplanarity and co-colority (DESIGN section 5, "Contour relations").
+#pragma once
+
+#include <ostream>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/edges/contours.h"
+#include "core/geometry/camera.h"
+
+namespace ecvgrasp {
+
+// A coplanar, co-coloured pair of contours: a seed of the edge grasps.
+struct ContourPair {
+  ContourId a, b;
+  double coplanarity_angle = 0;  // rad, between the two planes spanned with the joining vector
+  double colour_distance = 0;    // Delta E between the sides that face each other
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit common plane normal, towards camera
+
+  bool operator==(const ContourPair& o) const;
+};
+std::ostream& operator<<(std::ostream& os, const ContourPair& p);
+
+struct RelationOptions {
+  double max_coplanarity_angle = 10.0;  // deg
+  double min_joining_angle = 15.0;      // deg: each direction vs the joining vector; below it
+                                        // the pair is (nearly) collinear and the plane undefined
+  double max_colour_distance = 20.0;    // Delta E between the facing sides
+  double min_distance = 0.01;           // m: between contour centres
+  double max_distance = 0.30;           // m: between contour centres (beyond any hand span)
+
+  template <class V>
+  void Visit(V&& v) {
+    v("max_coplanarity_angle", max_coplanarity_angle, "deg: coplanarity threshold");
+    v("min_joining_angle", min_joining_angle, "deg: reject near-collinear pairs");
+    v("max_colour_distance", max_colour_distance, "Delta E: co-colority threshold");
+    v("min_distance", min_distance, "m: minimum distance between contour centres");
+    v("max_distance", max_distance, "m: maximum distance between contour centres");
+  }
+  void Check() const;  // throws InputError("--set", "relations.<field>", ...)
+};
+
+// The relation of two contours, whether or not it qualifies.
+struct ContourRelation {
+  bool degenerate = true;  // too close, too far, or (nearly) collinear: no plane
+  bool coplanar = false;
+  bool cocoloured = false;
+  double coplanarity_angle = 0;  // rad
+  double colour_distance = 0;    // Delta E between the facing sides
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
+// `rig` gives the left image in which the contours' side colours were sampled.
+ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig& rig,
+                             const RelationOptions& options);
+
+// Every coplanar, co-coloured pair, a < b, in id order.
+std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
+                                          const StereoRig& rig, const RelationOptions& options);
+
+}  // namespace ecvgrasp

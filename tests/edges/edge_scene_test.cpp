@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: MIT
+// The edge branch on a rendered scene, against the renderer's ground truth.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/edges/edge_branch.h"
+#include "core/io/stereo_frame.h"
+#include "render/embree/stereo_renderer.h"
+#include "render/overlay/edge_layers.h"
+#include "tests/edges/edge_test_scene.h"
+#include "tests/testing/test_paths.h"
+
+namespace ecvgrasp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Smallest |z - gt| over a (2r+1)^2 window of ground-truth depth around pixel (u, v): edges sit
+// on depth discontinuities, where the pixel itself may show the surface behind.
+double NearestSurfaceDepthError(const cv::Mat& depth, double u, double v, double z, int r = 2) {
+  const int cu = static_cast<int>(std::lround(u)), cv_ = static_cast<int>(std::lround(v));
+  double best = 1e9;
+  for (int dv = -r; dv <= r; ++dv) {
+    for (int du = -r; du <= r; ++du) {
+      const int x = cu + du, y = cv_ + dv;
+      if (x < 0 || y < 0 || x >= depth.cols || y >= depth.rows) continue;
+      const float d = depth.at<float>(y, x);
+      if (d > 0) best = std::min(best, std::abs(z - d));
+    }
+  }
+  return best;
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 1e9;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+struct Edge3D {
+  Eigen::Vector3d a, b;  // left camera frame, m
+};
+
+class EdgeScene : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new Scene(testing::EdgeTestScene());
+    frame_ = new StereoFrame(RenderStereo(*scene_, RenderOptions{}));
+    result_ = new EdgeBranchResult(RunEdgeBranch(*frame_, EdgeBranchOptions{}));
+    // What was produced, for inspection when a test fails.
+    const std::filesystem::path dir = std::filesystem::current_path() / "scratch" / "EdgeScene";
+    std::filesystem::create_directories(dir);
+    WriteStereoFrame(dir, *frame_);
+    for (const ReportLayer& layer : DrawEdgeLayers(*frame_, *result_)) {
+      cv::imwrite((dir / (layer.id + ".png")).string(), layer.image);
+    }
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete frame_;
+    delete scene_;
+  }
+
+  // The top edges of object i in the left camera frame.
+  static std::array<Edge3D, 4> TopEdgesInCam(int object) {
+    const Eigen::Isometry3d cam_from_world = scene_->rig.world_from_cam->inverse();
+    std::array<Edge3D, 4> out;
+    const auto edges = testing::TopEdges(scene_->objects[object]);
+    for (int k = 0; k < 4; ++k) out[k] = {cam_from_world * edges[k].first, cam_from_world * edges[k].second};
+    return out;
+  }
+
+  // Samples along an edge (away from its corners) that the left camera sees.
+  static std::vector<Eigen::Vector3d> VisibleSamples(const Edge3D& e) {
+    std::vector<Eigen::Vector3d> out;
+    const double len = (e.b - e.a).norm();
+    const PinholeCamera& cam = frame_->rig.camera;
+    for (double s = 0.012; s <= len - 0.012; s += 0.002) {
+      const Eigen::Vector3d p = e.a + s / len * (e.b - e.a);
+      const Eigen::Vector2d uv = cam.Project(p);
+      if (!cam.Contains(uv.x(), uv.y())) continue;
+      if (NearestSurfaceDepthError(frame_->gt.depth, uv.x(), uv.y(), p.z(), 1) < 0.002) {
+        out.push_back(p);
+      }
+    }
+    return out;
+  }
+
+  // The contour that covers most samples of an edge (within `tol` m), and the fraction covered.
+  static std::pair<int, double> BestCover(const std::vector<Eigen::Vector3d>& samples, double tol) {
+    int best = -1;
+    double best_fraction = 0;
+    for (size_t c = 0; c < result_->contours.size(); ++c) {
+      const Contour& contour = result_->contours[c];
+      int covered = 0;
+      for (const Eigen::Vector3d& s : samples) {
+        for (const Eigen::Vector3d& p : contour.points) {
+          if ((p - s).norm() < tol) {
+            ++covered;
+            break;
+          }
+        }
+      }
+      const double f = samples.empty() ? 0 : covered / static_cast<double>(samples.size());
+      if (f > best_fraction) {
+        best_fraction = f;
+        best = static_cast<int>(c);
+      }
+    }
+    return {best, best_fraction};
+  }
+
+  static Scene* scene_;
+  static StereoFrame* frame_;
+  static EdgeBranchResult* result_;
+};
+
+Scene* EdgeScene::scene_ = nullptr;
+StereoFrame* EdgeScene::frame_ = nullptr;
+EdgeBranchResult* EdgeScene::result_ = nullptr;
+
+TEST_F(EdgeScene, SegmentDepthMedianErrorAtMost2mm) {
+  const cv::Mat& depth = frame_->gt.depth;
+  std::vector<double> errors;
+  for (const LineSegment3D& s : result_->segments) {
+    const EdgePrimitive2D& p = result_->left[s.left_index];
+    errors.push_back(NearestSurfaceDepthError(depth, p.position.x(), p.position.y(), s.position.z()));
+  }
+  ASSERT_GE(errors.size(), 150u) << "too few 3D segments";
+  const double median = Median(errors);
+  RecordProperty("median_depth_error_mm", std::to_string(median * 1000));
+  EXPECT_LE(median, 0.002) << "median depth error " << median * 1000 << " mm over "
+                           << errors.size() << " segments";
+  // Gross errors (wrong matches) stay rare.
+  const auto gross = std::count_if(errors.begin(), errors.end(), [](double e) { return e > 0.02; });
+  EXPECT_LT(gross, static_cast<long>(errors.size() / 10)) << gross << " segments off by > 2 cm";
+}
+
+TEST_F(EdgeScene, TopEdgeDirectionsWithin10Deg) {
+  for (int object = 0; object < 2; ++object) {
+    for (const Edge3D& e : TopEdgesInCam(object)) {
+      const Eigen::Vector3d dir = (e.b - e.a).normalized();
+      std::vector<double> angles;
+      for (const LineSegment3D& s : result_->segments) {
+        if (DistanceToSegment(s.position, e.a, e.b) > 0.003) continue;
+        if (std::min((s.position - e.a).norm(), (s.position - e.b).norm()) < 0.01) continue;
+        angles.push_back(std::acos(std::min(1.0, std::abs(s.direction.dot(dir)))) * 180 / kPi);
+      }
+      if (VisibleSamples(e).size() < 10) continue;
+      ASSERT_GE(angles.size(), 4u) << "object " << object << ": too few segments on a top edge";
+      const auto within = std::count_if(angles.begin(), angles.end(), [](double a) { return a < 10; });
+      EXPECT_GE(within, static_cast<long>(0.9 * angles.size()))
+          << "object " << object << ": median angle " << Median(angles) << " deg";
+    }
+  }
+}
+
+TEST_F(EdgeScene, EveryVisibleTopEdgeCoveredByOneContour) {
+  int checked = 0;
+  for (int object = 0; object < 2; ++object) {
+    for (const Edge3D& e : TopEdgesInCam(object)) {
+      const auto samples = VisibleSamples(e);
+      if (samples.size() < 10) continue;
+      ++checked;
+      const auto [contour, fraction] = BestCover(samples, 0.004);
+      EXPECT_GE(fraction, 0.7) << "object " << object << " top edge: best contour " << contour
+                               << " covers " << fraction * 100 << "% of " << samples.size()
+                               << " visible samples";
+    }
+  }
+  EXPECT_GE(checked, 6) << "the scene should show most top edges";
+}
+
+// Ground-truth object of a contour: the most frequent object id in small windows around the
+// left-image projections of its points (-1 for none).
+int ContourObject(const Contour& c, const StereoFrame& frame) {
+  std::map<int, int> votes;
+  for (const Eigen::Vector3d& p : c.points) {
+    const Eigen::Vector2d uv = frame.rig.camera.Project(p);
+    for (int dv = -2; dv <= 2; ++dv) {
+      for (int du = -2; du <= 2; ++du) {
+        const int x = static_cast<int>(std::lround(uv.x())) + du;
+        const int y = static_cast<int>(std::lround(uv.y())) + dv;
+        if (x < 0 || y < 0 || x >= frame.gt.ids.cols || y >= frame.gt.ids.rows) continue;
+        const int id = frame.gt.ids.at<uint16_t>(y, x);
+        if (id >= 2) ++votes[id - 2];
+      }
+    }
+  }
+  int best = -1, n = 0;
+  for (const auto& [id, count] : votes) {
+    if (count > n) {
+      best = id;
+      n = count;
+    }
+  }
+  return best;
+}
+
+bool HasPair(const std::vector<ContourPair>& pairs, int a, int b) {
+  for (const ContourPair& p : pairs) {
+    if ((p.a.value == a && p.b.value == b) || (p.a.value == b && p.b.value == a)) return true;
+  }
+  return false;
+}
+
+TEST_F(EdgeScene, OppositeTopEdgesOfABoxAreCoplanarAndCocoloured) {
+  const auto edges = TopEdgesInCam(0);
+  std::array<int, 4> contour{};
+  for (int k = 0; k < 4; ++k) {
+    const auto [c, fraction] = BestCover(VisibleSamples(edges[k]), 0.004);
+    contour[k] = fraction >= 0.5 ? c : -1;
+  }
+  int pairs_checked = 0;
+  for (int k = 0; k < 2; ++k) {
+    if (contour[k] < 0 || contour[k + 2] < 0 || contour[k] == contour[k + 2]) continue;
+    ++pairs_checked;
+    const Contour& a = result_->contours[contour[k]];
+    const Contour& b = result_->contours[contour[k + 2]];
+    EXPECT_EQ(ContourObject(a, *frame_), 0);
+    EXPECT_EQ(ContourObject(b, *frame_), 0);
+    const ContourRelation r = EvaluatePair(a, b, frame_->rig, RelationOptions{});
+    EXPECT_TRUE(r.coplanar) << "angle " << r.coplanarity_angle * 180 / kPi << " deg";
+    EXPECT_TRUE(r.cocoloured) << "colour distance " << r.colour_distance;
+    EXPECT_TRUE(HasPair(result_->contour_pairs, a.id.value, b.id.value)) << a << "\n" << b;
+    // The common plane is the box top: its normal is the world up direction.
+    const Eigen::Vector3d up = scene_->rig.world_from_cam->inverse().linear() * Eigen::Vector3d::UnitZ();
+    EXPECT_GT(std::abs(r.normal.dot(up)), std::cos(10 * kPi / 180));
+  }
+  EXPECT_GE(pairs_checked, 1);
+}
+
+TEST_F(EdgeScene, TopEdgesOfDifferentObjectsAreNotPaired) {
+  const auto edges_a = TopEdgesInCam(0), edges_b = TopEdgesInCam(1);
+  int checked = 0;
+  for (const Edge3D& ea : edges_a) {
+    const auto [ca, fa] = BestCover(VisibleSamples(ea), 0.004);
+    if (ca < 0 || fa < 0.5) continue;
+    for (const Edge3D& eb : edges_b) {
+      const auto [cb, fb] = BestCover(VisibleSamples(eb), 0.004);
+      if (cb < 0 || fb < 0.5 || ca == cb) continue;
+      const Contour& a = result_->contours[ca];
+      const Contour& b = result_->contours[cb];
+      ASSERT_EQ(ContourObject(a, *frame_), 0);
+      ASSERT_EQ(ContourObject(b, *frame_), 1);
+      ++checked;
+      const ContourRelation r = EvaluatePair(a, b, frame_->rig, RelationOptions{});
+      EXPECT_FALSE(!r.degenerate && r.coplanar && r.cocoloured) << a << "\n" << b;
+      EXPECT_FALSE(HasPair(result_->contour_pairs, a.id.value, b.id.value));
+    }
+  }
+  EXPECT_GE(checked, 4);
+}
+
+TEST_F(EdgeScene, HierarchyJsonHasTheFourKeys) {
+  const nlohmann::json j = EdgeHierarchyToJson(*result_);
+  ASSERT_TRUE(j.contains("primitives2d"));
+  EXPECT_EQ(j["primitives2d"]["left"].size(), result_->left.size());
+  EXPECT_EQ(j["primitives2d"]["right"].size(), result_->right.size());
+  EXPECT_EQ(j["segments3d"].size(), result_->segments.size());
+  EXPECT_EQ(j["contours"].size(), result_->contours.size());
+  EXPECT_EQ(j["contour_pairs"].size(), result_->contour_pairs.size());
+  if (!result_->segments.empty()) {
+    const auto& s = j["segments3d"][0];
+    EXPECT_DOUBLE_EQ(s["position"][2].get<double>(), result_->segments[0].position.z());
+  }
+}
+
+}  // namespace
+}  // namespace ecvgrasp
+namespace ecvgrasp {
+namespace {
+TEST_F(EdgeScene, DebugOrientation) {
+  const PinholeCamera& cam = frame_->rig.camera;
+  for (int object = 0; object < 2; ++object) {
+    for (const Edge3D& e : TopEdgesInCam(object)) {
+      const Eigen::Vector2d la = cam.Project(e.a), lb = cam.Project(e.b);
+      const Eigen::Vector2d ra = frame_->rig.ProjectRight(e.a), rb = frame_->rig.ProjectRight(e.b);
+      const double ol = std::atan2((lb - la).y(), (lb - la).x()), orr = std::atan2((rb - ra).y(), (rb - ra).x());
+      for (const LineSegment3D& s : result_->segments) {
+        if (DistanceToSegment(s.position, e.a, e.b) > 0.003) continue;
+        const auto& p = result_->left[s.left_index];
+        const auto& q = result_->right[s.right_index];
+        const Eigen::Vector3d dir = (e.b - e.a).normalized();
+        // distance of left prim from the true 2D line
+        const Eigen::Vector2d t = (lb - la).normalized();
+        const Eigen::Vector2d n(-t.y(), t.x());
+        const Eigen::Vector2d tr = (rb - ra).normalized();
+        const Eigen::Vector2d nr(-tr.y(), tr.x());
+        printf("obj %d: dL %.2f dR %.2f deg  posL %.2f posR %.2f px  3D %.1f deg z err %.1f mm\n", object,
+               OrientationDifference(p.orientation, ol) * 180 / kPi,
+               OrientationDifference(q.orientation, orr) * 180 / kPi, (p.position - la).dot(n),
+               (q.position - ra).dot(nr),
+               std::acos(std::min(1.0, std::abs(s.direction.dot(dir)))) * 180 / kPi,
+               1000 * DistanceToSegment(s.position, e.a, e.b));
+      }
+    }
+  }
+}
+}  // namespace
+}  // namespace ecvgrasp
