@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: MIT
-ecvgrasp_test(render_embree_test SOURCES stereo_renderer_test.cpp render_test_scenes.cpp
-              DEPS ecv_render_embree)
+ecvgrasp_test(render_embree_test
+              SOURCES stereo_renderer_test.cpp demo_scenes_test.cpp render_test_scenes.cpp
+              DEPS ecv_render_embree ecv_scene)
