@@ -4,7 +4,7 @@ add_library(ecv_bench_support INTERFACE)
 target_link_libraries(ecv_bench_support INTERFACE ecv_render_embree ecv_scene)
 target_compile_definitions(ecv_bench_support INTERFACE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(b render_bench edges_bench texture_bench)
+foreach(b render_bench edges_bench texture_bench scene_bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}.cpp)
     add_executable(${b} ${b}.cpp)
     target_compile_options(${b} PRIVATE ${ECVGRASP_WARNINGS})

@@ -32,6 +32,19 @@ int UniformInt(std::mt19937& rng, int lo, int hi) {
   return std::uniform_int_distribution<int>(lo, hi)(rng);
 }
 
+// Uniform value in [0, 1) from a seed and a texel position (integer hash, lowbias32 mix), for
+// per-texel noise that parallel loops can evaluate in any order.
+float HashUnit(uint32_t seed, int r, int c) {
+  uint32_t h =
+      seed ^ (static_cast<uint32_t>(r) * 0x9E3779B1u) ^ (static_cast<uint32_t>(c) * 0x85EBCA77u);
+  h ^= h >> 16;
+  h *= 0x7FEB352Du;
+  h ^= h >> 15;
+  h *= 0x846CA68Bu;
+  h ^= h >> 16;
+  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+}
+
 // Value noise in [-1, 1] (roughly) with lattice cells of cell_x x cell_y texels: random lattice
 // values interpolated bicubically (smooth, for noise that bends other patterns) or bilinearly
 // (cheaper, where the noise is seen directly). Anisotropic cells give grain-like streaks.
@@ -54,7 +67,7 @@ cv::Mat ValueNoise(cv::Size size, double cell_x, double cell_y, std::mt19937& rn
              0, 0, interpolation);
   // Skip the first cell, where the bicubic interpolation sees the lattice's border.
   const int ox = static_cast<int>(cell_x), oy = static_cast<int>(cell_y);
-  return big(cv::Rect(ox, oy, size.width, size.height)).clone();
+  return big(cv::Rect(ox, oy, size.width, size.height));
 }
 
 cv::Rect TexelRect(double x0, double y0, double x1, double y1) {
@@ -146,7 +159,7 @@ cv::Mat BakeWood(const TextureSpec& spec, cv::Size size, double tpm) {
   const cv::Mat warp = ValueNoise(size, 0.25 * tpm, 0.05 * tpm, rng);
   const cv::Mat fine_warp = ValueNoise(size, 0.02 * tpm, 0.006 * tpm, rng);
   const cv::Mat grain = ValueNoise(size, 0.03 * tpm, 0.0006 * tpm, rng, cv::INTER_LINEAR);
-  const cv::Mat speckle = ValueNoise(size, 0.002 * tpm, 0.001 * tpm, rng, cv::INTER_LINEAR);
+  const uint32_t speckle_seed = static_cast<uint32_t>(rng());
   const float ring_px = static_cast<float>(std::max(spec.ring_spacing * tpm, 2.0));
   const double plank_px = spec.plank_width * tpm;
   const double seam_px = std::max(1.0, 0.0015 * tpm);
@@ -170,30 +183,33 @@ cv::Mat BakeWood(const TextureSpec& spec, cv::Size size, double tpm) {
     const double s = 0.5 + 0.5 * std::sin(2 * kPi * i / kTable);
     ring_table[i] = static_cast<float>(s * s * s);
   }
-  for (int r = 0; r < size.height; ++r) {
-    const float* wp = warp.ptr<float>(r);
-    const float* fw = fine_warp.ptr<float>(r);
-    const float* gr = grain.ptr<float>(r);
-    const float* sp = speckle.ptr<float>(r);
-    cv::Vec3f* out = img.ptr<cv::Vec3f>(r);
-    const int board = plank_px > 0 ? static_cast<int>(r / plank_px) : 0;
-    const bool seam = plank_px > 0 && (r - board * plank_px < seam_px);
-    const cv::Vec3f seam_colour = dark * 0.4f;
-    const float tone = board_tone[board];
-    const float row_phase = static_cast<float>(r) / ring_px + board_phase[board];
-    for (int c = 0; c < size.width; ++c) {
-      if (seam) {
-        out[c] = seam_colour;
-        continue;
+  // Rows are independent: bake them in parallel (deterministic, each row is a pure function).
+  cv::parallel_for_(cv::Range(0, size.height), [&](const cv::Range& rows) {
+    for (int r = rows.start; r < rows.end; ++r) {
+      const float* wp = warp.ptr<float>(r);
+      const float* fw = fine_warp.ptr<float>(r);
+      const float* gr = grain.ptr<float>(r);
+      cv::Vec3f* out = img.ptr<cv::Vec3f>(r);
+      const int board = plank_px > 0 ? static_cast<int>(r / plank_px) : 0;
+      const bool seam = plank_px > 0 && (r - board * plank_px < seam_px);
+      const float tone = board_tone[board];
+      const float row_phase = static_cast<float>(r) / ring_px + board_phase[board];
+      for (int c = 0; c < size.width; ++c) {
+        if (seam) {
+          out[c] = dark * 0.4f;
+          continue;
+        }
+        const float phase = row_phase + 1.5f * wp[c] + 0.3f * fw[c];
+        const float frac = phase - std::floor(phase);
+        const float ring = ring_table[static_cast<int>(frac * kTable)];  // narrow dark bands
+        const float speckle = HashUnit(speckle_seed, r, c);              // pores, per texel
+        const float t = std::clamp(0.5f * ring + 0.125f * (1 + gr[c]) + 0.1f * speckle, 0.0f, 1.0f);
+        const cv::Vec3f colour = (light * (1 - t) + dark * t) * tone;
+        out[c] = cv::Vec3f(std::min(colour[0], 1.0f), std::min(colour[1], 1.0f),
+                           std::min(colour[2], 1.0f));
       }
-      const float phase = row_phase + 1.5f * wp[c] + 0.3f * fw[c];
-      const float frac = phase - std::floor(phase);
-      const float ring = ring_table[static_cast<int>(frac * kTable)];  // narrow dark bands
-      const float t =
-          std::clamp(0.5f * ring + 0.125f * (1 + gr[c]) + 0.05f * (1 + sp[c]), 0.0f, 1.0f);
-      out[c] = (light * (1 - t) + dark * t) * tone;
     }
-  }
+  });
   return img;
 }
 
