@@ -7,6 +7,7 @@
 #include <assimp/texture.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>

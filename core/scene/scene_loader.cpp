@@ -379,15 +379,17 @@ void ParseTable(const JsonNode& node, const PathContext& ctx, const SceneLoadOpt
   spec.plank_width = 0.2;
   if (auto t = node.Find("texture")) spec = ParseTexture(*t, ctx);
 
-  // One quad at z = 0, u along +x, texture top row at +y (far edge seen from the camera).
+  // One quad at z = 0. Texture u runs along +y and the texture's top row lies at +x, so the
+  // wood grain runs away from a camera on the -y side: across the image rows rather than along
+  // them, where grain parallel to the epipolar lines would give stereo nothing to match.
   TriangleMesh& m = table.part.mesh;
-  const float hx = static_cast<float>(table.size.x() / 2),
-              hy = static_cast<float>(table.size.y() / 2);
+  const float hx = static_cast<float>(table.size.x() / 2);
+  const float hy = static_cast<float>(table.size.y() / 2);
   m.vertices = {{-hx, -hy, 0}, {hx, -hy, 0}, {hx, hy, 0}, {-hx, hy, 0}};
   m.normals.assign(4, Eigen::Vector3f::UnitZ());
-  m.uvs = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  m.uvs = {{0, 1}, {0, 0}, {1, 0}, {1, 1}};
   m.triangles = {{0, 1, 2}, {0, 2, 3}};
-  table.part.material = MakeMaterial(spec, table.size, options);
+  table.part.material = MakeMaterial(spec, {table.size.y(), table.size.x()}, options);
 }
 
 }  // namespace

@@ -113,10 +113,19 @@ TEST_F(DemoScenes, RigHoldsPoseAndTablePlane) {
     EXPECT_NEAR(SignedDistance(plane, cam_from_world * Eigen::Vector3d(0, 0, 0.05)), 0.05, 1e-12);
     // The camera is above the table (positive side): d > 0.
     EXPECT_GT(plane.w(), 0);
-    // The table quad spans the table's size, wood-textured.
-    ASSERT_EQ(scene.table.part.mesh.triangles.size(), 2u);
+    // The table quad spans the table's size, wood-textured with u along +y (1.2 x 0.8 m table:
+    // 2048 texel rows along x, the cap).
+    const TriangleMesh& quad = scene.table.part.mesh;
+    ASSERT_EQ(quad.triangles.size(), 2u);
+    for (size_t i = 0; i < quad.vertices.size(); ++i) {
+      EXPECT_EQ(quad.vertices[i].z(), 0.0f);
+      EXPECT_NEAR(std::abs(quad.vertices[i].x()), scene.table.size.x() / 2, 1e-7);
+      EXPECT_NEAR(quad.uvs[i].x(), quad.vertices[i].y() / scene.table.size.y() + 0.5, 1e-6);
+      EXPECT_NEAR(quad.uvs[i].y(), 0.5 - quad.vertices[i].x() / scene.table.size.x(), 1e-6);
+    }
     ASSERT_TRUE(scene.table.part.material.texture);
-    EXPECT_EQ(scene.table.part.material.texture->cols, 2048);
+    EXPECT_EQ(scene.table.part.material.texture->rows, 2048);
+    EXPECT_EQ(scene.table.part.material.texture->cols, 1365);
   }
 }
 
