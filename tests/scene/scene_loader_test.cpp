@@ -7,9 +7,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
 #include <set>
 
 #include "core/common/errors.h"
+#include "core/geometry/colour.h"
 #include "core/geometry/plane.h"
 #include "tests/testing/test_paths.h"
 
@@ -239,6 +241,23 @@ TEST(Placement, CameraLooksAtItsTarget) {
   EXPECT_LT(above.y(), target.y());
   ASSERT_EQ(s.lights.size(), 1u);
   EXPECT_TRUE(s.lights[0].direction.isApprox(Eigen::Vector3d(0, 0, -1)));
+}
+
+TEST(Placement, ImageTextureIsTheFileInLinearRgb) {
+  const fs::path dir = testing::ScratchDir();
+  cv::Mat bgr(40, 60, CV_8UC3, cv::Scalar(0, 0, 0));
+  bgr(cv::Rect(0, 0, 30, 40)).setTo(cv::Scalar(255, 128, 0));  // left half: orange-ish in BGR
+  ASSERT_TRUE(cv::imwrite((dir / "label.png").string(), bgr));
+  const Scene s =
+      LoadScene(WriteScene(dir, R"([{"model": {"name": "b", "shape": {"box": [0.1, 0.1, 0.1]},
+      "mass": 1, "friction": 0.5, "texture": {"kind": "image", "file": "label.png"}}, "position": [0, 0]}])"));
+  const cv::Mat& tex = *s.objects[0].parts[0].material.texture;
+  ASSERT_EQ(tex.size(), cv::Size(60, 40));
+  const cv::Vec3f left = tex.at<cv::Vec3f>(10, 5), right = tex.at<cv::Vec3f>(10, 50);
+  EXPECT_FLOAT_EQ(left[0], 0.0f);                          // red (BGR channel 2 = 0)
+  EXPECT_NEAR(left[1], SrgbToLinear(128 / 255.0f), 1e-6);  // green
+  EXPECT_FLOAT_EQ(left[2], 1.0f);                          // blue
+  EXPECT_EQ(right, cv::Vec3f(0, 0, 0));
 }
 
 TEST(Placement, OptionsAreChecked) {
