@@ -30,6 +30,7 @@ void DisparityOptions::Check() const {
   if (speckle_range < 0) fail("speckle_range", "must be >= 0 px");
   if (p1_factor < 0) fail("p1_factor", "must be >= 0");
   if (p2_factor <= p1_factor) fail("p2_factor", "must be greater than p1_factor");
+  if (!(min_texture >= 0)) fail("min_texture", "must be >= 0 grey levels per px");
 }
 
 DisparitySearchRange DisparityRangeFor(const StereoRig& rig, const DisparityOptions& options) {
@@ -101,17 +102,29 @@ cv::Mat ComputeDisparity(const cv::Mat& left, const cv::Mat& right, const Stereo
                                  left.rows, rig.camera.width, rig.camera.height));
   }
   cv::Ptr<cv::StereoSGBM> sgbm = MakeStereoSgbm(range, options, left.cols);
+  const cv::Mat left_grey = Grey(left), right_grey = Grey(right);
   cv::Mat fixed;
-  if (!options.pad_left) {
-    sgbm->compute(Grey(left), Grey(right), fixed);
-    return DisparityToFloat(fixed, range);
+  if (options.pad_left) {
+    const int pad = range.num_disparities;
+    cv::Mat left_padded, right_padded;
+    cv::copyMakeBorder(left_grey, left_padded, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::copyMakeBorder(right_grey, right_padded, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::Mat padded;
+    sgbm->compute(left_padded, right_padded, padded);
+    fixed = padded(cv::Rect(pad, 0, left.cols, left.rows));
+  } else {
+    sgbm->compute(left_grey, right_grey, fixed);
   }
-  const int pad = range.num_disparities;
-  cv::Mat left_padded, right_padded;
-  cv::copyMakeBorder(Grey(left), left_padded, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::copyMakeBorder(Grey(right), right_padded, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar(0));
-  sgbm->compute(left_padded, right_padded, fixed);
-  return DisparityToFloat(fixed(cv::Rect(pad, 0, left.cols, left.rows)), range);
+  cv::Mat disparity = DisparityToFloat(fixed, range);
+  if (options.min_texture > 0) {
+    cv::Mat gradient, texture;
+    cv::Sobel(left_grey, gradient, CV_32F, 1, 0, 3, 0.25);  // grey levels per px
+    cv::boxFilter(cv::abs(gradient), texture, CV_32F,
+                  cv::Size(options.block_size, options.block_size));
+    disparity.setTo(std::numeric_limits<float>::quiet_NaN(),
+                    texture < static_cast<float>(options.min_texture));
+  }
+  return disparity;
 }
 
 }  // namespace ecvgrasp

@@ -32,6 +32,9 @@ struct DisparityOptions {
   // the left by the search width lets every pixel whose match is inside the right image get a
   // disparity, for ~num_disparities / width more matching time.
   bool pad_left = true;
+  // grey levels per px: pixels whose mean |horizontal gradient| over the block window is below
+  // this have nothing to match; SGBM would still fill them from its smoothness term.
+  double min_texture = 0.5;
 
   template <class V>
   void Visit(V&& v) {
@@ -46,6 +49,7 @@ struct DisparityOptions {
     v("p2_factor", p2_factor, "SGBM P2 / block_size^2 (> p1_factor)");
     v("three_way", three_way, "use SGBM's 3-way mode");
     v("pad_left", pad_left, "pad the pair on the left so the left band gets disparities");
+    v("min_texture", min_texture, "grey levels/px: mean |gradient| needed to keep a match");
   }
   void Check() const;  // throws InputError("--set", "disparity.<field>", ...)
 };

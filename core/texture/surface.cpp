@@ -80,11 +80,31 @@ bool Compatible(const Surfling& a, const Surfling& b, const HexGrid& grid, const
 }
 
 // Outward boundary direction of surfling s (in its plane) from the grid cells next to its
-// texlets that are not part of its surface; false when s has none.
+// texlets that are not part of its surface; false when s has none. A neighbour counts as part
+// of the surface when it is in it, when it belongs to no surfling but lies on s's plane (a
+// texlet whose colour pool was too small), or when it is an empty cell that is mostly
+// surrounded by the surface (a hole in the disparity, not an edge).
 bool BoundaryDirection(const std::vector<Texlet>& texlets, const std::vector<Surfling>& surflings,
-                       const Surfling& s, const HexGrid& grid, const StereoRig& rig,
+                       const std::vector<int>& texlet_of_cell, const Surfling& s,
+                       const HexGrid& grid, const StereoRig& rig, double plane_tolerance,
                        Eigen::Vector3d& direction) {
   const Eigen::Vector3d& n = s.normal;
+  auto in_surface = [&](int texlet) {
+    const Texlet& u = texlets[texlet];
+    if (u.surfling.valid()) return surflings[u.surfling.value].surface == s.surface;
+    return std::abs(n.dot(u.position - s.centre)) <= plane_tolerance;
+  };
+  auto is_hole = [&](int row, int col) {
+    int around = 0;
+    for (int k = 0; k < kHexDirections; ++k) {
+      int nr, nc;
+      grid.Neighbour(row, col, k, nr, nc);
+      if (!grid.Contains(nr, nc)) continue;
+      const int j = texlet_of_cell[nr * grid.cols + nc];
+      around += j >= 0 && in_surface(j);
+    }
+    return around >= 4;
+  };
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
   bool boundary = false;
@@ -92,19 +112,12 @@ bool BoundaryDirection(const std::vector<Texlet>& texlets, const std::vector<Sur
   for (TexletId tid : s.texlets) {
     const Texlet& t = texlets[tid.value];
     for (int k = 0; k < kHexDirections; ++k) {
-      const TexletId j = t.grid_neighbours[k];
-      if (j.valid()) {
-        const Texlet& u = texlets[j.value];
-        if (u.surfling.valid() && surflings[u.surfling.value].surface == s.surface) continue;
-        // A texlet no surfling took but that continues this one in 3D is a hole, not an edge.
-        if (!u.surfling.valid() &&
-            std::binary_search(t.neighbours.begin(), t.neighbours.end(), j)) {
-          continue;
-        }
-      }
-      boundary = true;
       int nr, nc;
       grid.Neighbour(t.grid_row, t.grid_col, k, nr, nc);
+      const TexletId j = t.grid_neighbours[k];
+      if (j.valid() && in_surface(j.value)) continue;
+      if (!j.valid() && grid.Contains(nr, nc) && is_hole(nr, nc)) continue;
+      boundary = true;
       const Eigen::Vector2d px = grid.Centre(nr, nc);
       const Eigen::Vector3d ray = rig.camera.RayZ1(px.x(), px.y());
       const double denom = n.dot(ray);
@@ -167,8 +180,13 @@ std::vector<Surface> BuildSurfaces(const std::vector<Texlet>& texlets,
     surfaces.push_back(std::move(f));
   }
 
+  std::vector<int> texlet_of_cell(static_cast<size_t>(grid.rows) * grid.cols, -1);
+  for (const Texlet& t : texlets) texlet_of_cell[t.grid_row * grid.cols + t.grid_col] = t.id.value;
   for (Surfling& s : surflings) {
-    s.boundary = BoundaryDirection(texlets, surflings, s, grid, rig, s.boundary_direction);
+    const double tolerance =
+        options.max_plane_distance_spacings * GridSpacingAt(grid, rig, s.centre.z());
+    s.boundary = BoundaryDirection(texlets, surflings, texlet_of_cell, s, grid, rig, tolerance,
+                                   s.boundary_direction);
     s.corner = false;
     if (!s.boundary) {
       s.boundary_direction.setZero();
