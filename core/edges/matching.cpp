@@ -65,10 +65,6 @@ Score Compare(const Feature& a, const Feature& b, const MatchingOptions& o) {
   s.flipped = raw > kPi / 2;
   const double d_orient = OrientationDifference(a.p->orientation, b.p->orientation);
   if (d_orient > o.max_orientation_difference * kDeg) return s;
-  // With the tangent flipped, the normal flips: phase changes sign and the sides swap.
-  const double phase_b = s.flipped ? -b.p->phase : b.p->phase;
-  const double d_phase = AngleDifference(a.p->phase, phase_b);
-  if (d_phase > o.max_phase_difference) return s;
   const Eigen::Vector3f& bl = s.flipped ? b.lab_right : b.lab_left;
   const Eigen::Vector3f& br = s.flipped ? b.lab_left : b.lab_right;
   const double e_left = (a.lab_left - bl).norm();
@@ -77,7 +73,16 @@ Score Compare(const Feature& a, const Feature& b, const MatchingOptions& o) {
   const double e_best = std::min(e_left, e_right), e_worst = std::max(e_left, e_right);
   if (e_best > o.max_colour_distance) return s;
   // At an occluding edge one side shows different background in the two views: the worse
-  // side counts only half.
+  // side counts only half, and the phase (the contrast polarity, which depends on both sides)
+  // is only compared when both sides agree.
+  const bool occluding = e_worst > 0.5 * o.max_colour_distance;
+  double d_phase = 0;
+  if (!occluding) {
+    // With the tangent flipped, the normal flips: the phase changes sign.
+    const double phase_b = s.flipped ? -b.p->phase : b.p->phase;
+    d_phase = AngleDifference(a.p->phase, phase_b);
+    if (d_phase > o.max_phase_difference) return s;
+  }
   const double e_colour = (e_mid + e_best + 0.5 * e_worst) / 2.5;
   s.cost = o.orientation_weight * d_orient / (10 * kDeg) + o.phase_weight * d_phase / 0.5 +
            o.colour_weight * e_colour / 10.0;
@@ -114,7 +119,11 @@ Best FindBest(const Feature& f, bool f_is_left, const std::vector<Feature>& othe
     if (d < d_min || d > d_max) continue;
     const Score s = f_is_left ? Compare(f, *it, o) : Compare(*it, f, o);
     if (!std::isfinite(s.cost)) continue;
-    cands.push_back(Cand{static_cast<int>(it - others.begin()), s.cost, d, x, s.flipped});
+    // Prefer the candidate whose own position is nearest the row: the intersection with the
+    // row extrapolates its orientation error less.
+    const double row_offset = std::abs(it->p->position.y() - y) / max_half_extent;
+    cands.push_back(Cand{static_cast<int>(it - others.begin()), s.cost + 0.5 * row_offset, d, x,
+                         s.flipped});
   }
   for (const Cand& c : cands) {
     if (c.cost < best.cost) {

@@ -51,7 +51,8 @@ struct MatchingOptions {
   double phase_weight = 1.0;        // cost per 0.5 rad of phase difference
   double colour_weight = 1.0;       // cost per 10 Delta E
   double ratio = 0.8;               // uniqueness: best cost < ratio * second best
-  double distinct_disparity = 1.5;  // px: candidates closer than this in disparity are the same
+  double distinct_disparity = 3.0;  // px: candidates closer than this in disparity are the same
+                                    // edge (two samples of one line), not competitors
   double lr_tolerance = 1.0;        // px: left-right consistency of the disparity
   double min_confidence = 0.05;     // [0,1]: segments below it are dropped
 

@@ -106,6 +106,7 @@ struct Candidate {
   float x, y;         // sub-pixel position
   int px, py;         // pixel it was found at
   float orientation;  // rad, structure-tensor orientation at the pixel
+  bool i1d = false;
 };
 
 // Orientation from a total-least-squares line through the sub-pixel edge points (the
@@ -384,8 +385,16 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
   });
   std::vector<Candidate> candidates;
   for (auto& row : per_row) candidates.insert(candidates.end(), row.begin(), row.end());
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.amplitude > b.amplitude; });
+  // i1D points first, each group by decreasing amplitude: an i2D point (a corner, or an edge
+  // point whose coherence noise pulled below the threshold) never blocks the edge-like
+  // sampling next to it, which is what stereo matching and contours use.
+  for (Candidate& c : candidates) {
+    c.i1d = m.coherence.at<float>(c.py, c.px) >= options.i1d_coherence;
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.i1d != b.i1d) return a.i1d;
+    return a.amplitude > b.amplitude;
+  });
 
   // Greedy by amplitude with a grid of spacing-sized cells: a sparse, roughly even sampling.
   const int gw = static_cast<int>(std::ceil(bgr.cols / spacing)) + 1;
@@ -395,9 +404,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
   const cv::Mat rgb = LinearRgbFromBgr(bgr);
   std::vector<EdgePrimitive2D> out;
   for (const Candidate& c : candidates) {
-    const IntrinsicDimension kind = m.coherence.at<float>(c.py, c.px) >= options.i1d_coherence
-                                        ? IntrinsicDimension::kI1D
-                                        : IntrinsicDimension::kI2D;
+    const IntrinsicDimension kind = c.i1d ? IntrinsicDimension::kI1D : IntrinsicDimension::kI2D;
     if (kind == IntrinsicDimension::kI2D && !options.keep_i2d) continue;
     const int gx = static_cast<int>(c.x / spacing), gy = static_cast<int>(c.y / spacing);
     bool free = true;

@@ -2,6 +2,7 @@
 // The edge branch on a rendered scene, against the renderer's ground truth.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <vector>
@@ -133,13 +134,37 @@ EdgeBranchResult* EdgeScene::result_ = nullptr;
 
 TEST_F(EdgeScene, SegmentDepthMedianErrorAtMost2mm) {
   const cv::Mat& depth = frame_->gt.depth;
-  std::vector<double> errors;
+  std::vector<double> errors, smooth_errors;
   for (const LineSegment3D& s : result_->segments) {
     const EdgePrimitive2D& p = result_->left[s.left_index];
-    errors.push_back(NearestSurfaceDepthError(depth, p.position.x(), p.position.y(), s.position.z()));
+    errors.push_back(
+        NearestSurfaceDepthError(depth, p.position.x(), p.position.y(), s.position.z(), 1));
+    // Where the surface is continuous around the primitive (creases, texture edges), the
+    // bilinear ground truth at the sub-pixel position itself is a fair reference.
+    const int x = static_cast<int>(std::floor(p.position.x()));
+    const int y = static_cast<int>(std::floor(p.position.y()));
+    double lo = 1e9, hi = 0;
+    for (int dv = -1; dv <= 2; ++dv) {
+      for (int du = -1; du <= 2; ++du) {
+        const float d = depth.at<float>(std::clamp(y + dv, 0, depth.rows - 1),
+                                        std::clamp(x + du, 0, depth.cols - 1));
+        lo = std::min<double>(lo, d);
+        hi = std::max<double>(hi, d);
+      }
+    }
+    if (lo > 0 && hi - lo < 0.004) {
+      const double fx = p.position.x() - x, fy = p.position.y() - y;
+      const double z = (1 - fy) * ((1 - fx) * depth.at<float>(y, x) + fx * depth.at<float>(y, x + 1)) +
+                       fy * ((1 - fx) * depth.at<float>(y + 1, x) + fx * depth.at<float>(y + 1, x + 1));
+      smooth_errors.push_back(std::abs(s.position.z() - z));
+    }
   }
   ASSERT_GE(errors.size(), 150u) << "too few 3D segments";
   const double median = Median(errors);
+  std::printf("%zu segments, median depth error %.2f mm (3x3 nearest surface); %zu on continuous "
+              "surfaces: median %.2f mm at the primitive's own position\n",
+              errors.size(), median * 1000, smooth_errors.size(), Median(smooth_errors) * 1000);
+  EXPECT_LE(Median(smooth_errors), 0.002);
   RecordProperty("median_depth_error_mm", std::to_string(median * 1000));
   EXPECT_LE(median, 0.002) << "median depth error " << median * 1000 << " mm over "
                            << errors.size() << " segments";
@@ -152,11 +177,18 @@ TEST_F(EdgeScene, TopEdgeDirectionsWithin10Deg) {
   for (int object = 0; object < 2; ++object) {
     for (const Edge3D& e : TopEdgesInCam(object)) {
       const Eigen::Vector3d dir = (e.b - e.a).normalized();
-      std::vector<double> angles;
+      std::vector<double> angles, stereo_angles;
       for (const LineSegment3D& s : result_->segments) {
         if (DistanceToSegment(s.position, e.a, e.b) > 0.003) continue;
         if (std::min((s.position - e.a).norm(), (s.position - e.b).norm()) < 0.01) continue;
         angles.push_back(std::acos(std::min(1.0, std::abs(s.direction.dot(dir)))) * 180 / kPi);
+        stereo_angles.push_back(std::acos(std::min(1.0, std::abs(s.direction_stereo.dot(dir)))) *
+                                180 / kPi);
+      }
+      if (!angles.empty()) {
+        std::printf("object %d top edge: %zu segments, median direction error %.1f deg "
+                    "(two-plane stereo direction alone: %.1f deg)\n",
+                    object, angles.size(), Median(angles), Median(stereo_angles));
       }
       if (VisibleSamples(e).size() < 10) continue;
       ASSERT_GE(angles.size(), 4u) << "object " << object << ": too few segments on a top edge";
@@ -278,36 +310,5 @@ TEST_F(EdgeScene, HierarchyJsonHasTheFourKeys) {
   }
 }
 
-}  // namespace
-}  // namespace ecvgrasp
-namespace ecvgrasp {
-namespace {
-TEST_F(EdgeScene, DebugOrientation) {
-  const PinholeCamera& cam = frame_->rig.camera;
-  for (int object = 0; object < 2; ++object) {
-    for (const Edge3D& e : TopEdgesInCam(object)) {
-      const Eigen::Vector2d la = cam.Project(e.a), lb = cam.Project(e.b);
-      const Eigen::Vector2d ra = frame_->rig.ProjectRight(e.a), rb = frame_->rig.ProjectRight(e.b);
-      const double ol = std::atan2((lb - la).y(), (lb - la).x()), orr = std::atan2((rb - ra).y(), (rb - ra).x());
-      for (const LineSegment3D& s : result_->segments) {
-        if (DistanceToSegment(s.position, e.a, e.b) > 0.003) continue;
-        const auto& p = result_->left[s.left_index];
-        const auto& q = result_->right[s.right_index];
-        const Eigen::Vector3d dir = (e.b - e.a).normalized();
-        // distance of left prim from the true 2D line
-        const Eigen::Vector2d t = (lb - la).normalized();
-        const Eigen::Vector2d n(-t.y(), t.x());
-        const Eigen::Vector2d tr = (rb - ra).normalized();
-        const Eigen::Vector2d nr(-tr.y(), tr.x());
-        printf("obj %d: dL %.2f dR %.2f deg  posL %.2f posR %.2f px  3D %.1f deg z err %.1f mm\n", object,
-               OrientationDifference(p.orientation, ol) * 180 / kPi,
-               OrientationDifference(q.orientation, orr) * 180 / kPi, (p.position - la).dot(n),
-               (q.position - ra).dot(nr),
-               std::acos(std::min(1.0, std::abs(s.direction.dot(dir)))) * 180 / kPi,
-               1000 * DistanceToSegment(s.position, e.a, e.b));
-      }
-    }
-  }
-}
 }  // namespace
 }  // namespace ecvgrasp

@@ -55,7 +55,11 @@ Scene EdgeTestScene(int width, int height) {
   s.rig.table_plane_in_cam = PlaneFromPointNormal(
       cam_from_world * Eigen::Vector3d::Zero(), cam_from_world.linear() * Eigen::Vector3d::UnitZ());
   s.noise.sigma = 1.5;
-  s.lights.push_back(Light{});
+  // Key light above and behind the objects: their shadows fall towards the camera, onto the
+  // table in front, so the far top edges are seen against plain table in both views.
+  Light key;
+  key.position = Eigen::Vector3d(0.15, 0.45, 1.1);
+  s.lights.push_back(key);
   Light fill;
   fill.position = Eigen::Vector3d(-0.5, -0.6, 0.9);
   fill.intensity = 0.5;
