@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -47,6 +46,13 @@ using internal::RandomStream;
 constexpr int kLeftEye = 0;
 constexpr int kRightEye = 1;
 
+// A CV_32FC3 texture as raw rows: the inner loop must not call into OpenCV per lookup.
+struct TextureView {
+  const unsigned char* data = nullptr;  // row 0; null = no texture
+  size_t step = 0;                      // bytes per row
+  int width = 0, height = 0;
+};
+
 // A triangle mesh in the left camera frame with what shading and ground truth need.
 struct CamMesh {
   std::vector<Eigen::Vector3f> vertices;  // m, left camera frame
@@ -56,6 +62,7 @@ struct CamMesh {
   std::vector<Eigen::Vector3i> triangles;
   std::vector<Eigen::Vector3f> face_normals;  // unit, from the winding (counter-clockwise)
   const Material* material = nullptr;
+  TextureView texture;  // the material's texture, if any
   std::uint16_t gt_id = kGroundTruthNothing;
   // Blinn-Phong highlights below 1e-4 of the diffuse term are skipped: cos(half) at which
   // cos^shininess falls below it.
@@ -113,6 +120,9 @@ CamMesh ToCameraFrame(const Scene& scene, const MeshPart& part,
   }
   if (texture && !texture->empty() && mesh.uvs.empty()) {
     ThrowMeshError(scene, field + "/uvs", "a textured mesh needs texture coordinates");
+  }
+  if (texture && !texture->empty()) {
+    out.texture = TextureView{texture->data, texture->step[0], texture->cols, texture->rows};
   }
   const Eigen::Matrix3d rotation = cam_from_part.linear();
   out.vertices.reserve(mesh.vertices.size());
@@ -175,11 +185,11 @@ float ToneShoulder(float x) {
 
 // Bilinear lookup of a CV_32FC3 linear-RGB texture; (0,0) is the top-left corner of the
 // top-left texel; coordinates outside [0,1] repeat the texture, sampling clamps at its border.
-Eigen::Vector3f SampleTexture(const cv::Mat& texture, Eigen::Vector2f uv) {
+Eigen::Vector3f SampleTexture(const TextureView& texture, Eigen::Vector2f uv) {
   float u = uv.x(), v = uv.y();
   if (u < 0.0f || u > 1.0f) u -= std::floor(u);
   if (v < 0.0f || v > 1.0f) v -= std::floor(v);
-  const int w = texture.cols, h = texture.rows;
+  const int w = texture.width, h = texture.height;
   const float x = u * static_cast<float>(w) - 0.5f;
   const float y = v * static_cast<float>(h) - 0.5f;
   const float xf = std::floor(x), yf = std::floor(y);
@@ -188,8 +198,8 @@ Eigen::Vector3f SampleTexture(const cv::Mat& texture, Eigen::Vector2f uv) {
   const int x1 = std::clamp(static_cast<int>(xf) + 1, 0, w - 1);
   const int y0 = std::clamp(static_cast<int>(yf), 0, h - 1);
   const int y1 = std::clamp(static_cast<int>(yf) + 1, 0, h - 1);
-  const float* r0 = texture.ptr<float>(y0);
-  const float* r1 = texture.ptr<float>(y1);
+  const float* r0 = reinterpret_cast<const float*>(texture.data + y0 * texture.step);
+  const float* r1 = reinterpret_cast<const float*>(texture.data + y1 * texture.step);
   Eigen::Vector3f out;
   for (int ch = 0; ch < 3; ++ch) {
     const float top = r0[3 * x0 + ch] + ax * (r0[3 * x1 + ch] - r0[3 * x0 + ch]);
@@ -202,6 +212,12 @@ Eigen::Vector3f SampleTexture(const cv::Mat& texture, Eigen::Vector2f uv) {
 // Rays are traced in SIMD packets of 8: neighbouring samples of one row are coherent, and
 // Embree traverses a packet (AVX2/AVX-512) much faster than 8 single rays.
 constexpr int kLanes = 8;
+// Where one packet's shadow rays towards an area light disagree (some blocked, some not) the
+// packet straddles a penumbra: each of its samples then takes this many stratified shadow rays
+// (a 4 x 4 grid over the light's disc) instead of one, so penumbrae come out smooth rather
+// than grainy at a few samples per pixel. Penumbrae cover a few percent of an image.
+constexpr int kPenumbraSide = 4;
+constexpr int kPenumbraRays = kPenumbraSide * kPenumbraSide;
 
 class Tracer {
  public:
@@ -224,6 +240,15 @@ class Tracer {
                                     size_t light_index, std::uint64_t pixel_key, int sample,
                                     Eigen::Vector3f& shadow_origin, Eigen::Vector3f& shadow_dir,
                                     float& shadow_tfar) const;
+  // Direction (unnormalised; t = 1 at the light) from `origin` to the point (u, v) in [0,1)^2
+  // of a point light's disc, or towards a directional light.
+  Eigen::Vector3f ShadowDirection(const CamLight& light, const Eigen::Vector3f& origin,
+                                  const Eigen::Vector3f& to_light, float u, float v) const;
+  // Visible fraction of an area light from each valid lane's shadow origin, estimated with
+  // kPenumbraRays stratified rays per lane.
+  void PenumbraVisibility(size_t light_index, const int* valid, const RTCRay8& first_rays,
+                          const std::uint64_t* lane_keys, const int* lane_samples,
+                          std::array<float, kLanes>& visible) const;
   // Sub-pixel offset in [-0.5, 0.5)^2 of sample k (stratified, jittered).
   Eigen::Vector2f SampleOffset(std::uint64_t pixel_key, int k) const;
 
@@ -235,7 +260,8 @@ class Tracer {
   EmbreeScene rtc_scene_;
   std::vector<CamMesh> meshes_;  // indexed by Embree geometry id
   std::vector<CamLight> lights_;
-  int strata_side_ = 0;  // > 0 when spp is a perfect square: a side x side jittered grid
+  internal::Strata pixel_strata_;     // of the samples of one pixel (and of a light's disc)
+  internal::Strata penumbra_strata_;  // of the extra shadow rays in a penumbra
   SrgbEncoder srgb_;
 };
 
@@ -244,7 +270,9 @@ Tracer::Tracer(const Scene& scene, const RenderOptions& options)
       options_(options),
       camera_(scene.rig.camera),
       baseline_(static_cast<float>(scene.rig.baseline)),
-      rtc_scene_(device_) {
+      rtc_scene_(device_),
+      pixel_strata_(options.samples_per_pixel),
+      penumbra_strata_(kPenumbraRays) {
   if (!scene.rig.world_from_cam) {
     ThrowMeshError(scene, "camera", "rendering needs the camera pose (world_from_cam)");
   }
@@ -291,8 +319,6 @@ Tracer::Tracer(const Scene& scene, const RenderOptions& options)
     }
     lights_.push_back(l);
   }
-  const int side = static_cast<int>(std::lround(std::sqrt(options.samples_per_pixel)));
-  if (side * side == options.samples_per_pixel) strata_side_ = side;
 }
 
 SurfacePoint Tracer::Evaluate(const RTCRayHit8& packet, int lane, bool need_albedo) const {
@@ -323,10 +349,10 @@ SurfacePoint Tracer::Evaluate(const RTCRayHit8& packet, int lane, bool need_albe
   if (!need_albedo) return sp;
 
   const Material& material = *mesh.material;
-  if (material.texture && !material.texture->empty()) {
+  if (mesh.texture.data != nullptr) {
     const Eigen::Vector2f uv =
         b0 * mesh.uvs[tri[0]] + b1 * mesh.uvs[tri[1]] + b2 * mesh.uvs[tri[2]];
-    sp.albedo = SampleTexture(*material.texture, uv);
+    sp.albedo = SampleTexture(mesh.texture, uv);
   } else if (!mesh.colours.empty()) {
     sp.albedo = b0 * mesh.colours[tri[0]] + b1 * mesh.colours[tri[1]] + b2 * mesh.colours[tri[2]];
   } else {
@@ -359,30 +385,17 @@ Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::V
   // part relative to the distance covers float rounding at table-top distances.
   const float offset = 5e-5f + 2e-5f * sp.position.norm();
   shadow_origin = sp.position + offset * sp.geometric_normal;
-  if (light.is_point) {
-    Eigen::Vector3f target = light.position;
-    if (light.radius > 0.0f) {
-      // A point on the light's disc facing the surface (rejection sampling of the unit
-      // square, no trigonometry): soft shadow edges, one shadow ray per sample.
-      const Eigen::Vector3f a = to_light.unitOrthogonal();
-      const Eigen::Vector3f b = to_light.cross(a);
-      const std::uint64_t base = ((static_cast<std::uint64_t>(sample) << 16) + light_index) << 8;
-      for (std::uint64_t attempt = 0; attempt < 64; ++attempt) {
-        const float x =
-            2.0f * Uniform01(pixel_key, RandomStream::kLightDisc, base + 2 * attempt) - 1;
-        const float y =
-            2.0f * Uniform01(pixel_key, RandomStream::kLightDisc, base + 2 * attempt + 1) - 1;
-        if (x * x + y * y > 1.0f) continue;
-        target += light.radius * (x * a + y * b);
-        break;
-      }
-    }
-    shadow_dir = target - shadow_origin;
-    shadow_tfar = 1.0f - 1e-4f;
-  } else {
-    shadow_dir = to_light;
-    shadow_tfar = std::numeric_limits<float>::infinity();
+  shadow_tfar = light.is_point ? 1.0f - 1e-4f : std::numeric_limits<float>::infinity();
+  float u = 0.5f, v = 0.5f;
+  if (light.is_point && light.radius > 0.0f) {
+    // One shadow ray per sample towards a point of the light's disc. The pixel's samples
+    // take different strata of the disc (in an order unrelated to their sub-pixel strata).
+    const int cell = pixel_strata_.Permute(pixel_key, 2 * light_index + 1, sample);
+    pixel_strata_.Point(pixel_key, RandomStream::kLightDisc,
+                        (static_cast<std::uint64_t>(light_index) << 16) + sample, cell,
+                        2 * light_index + 2, u, v);
   }
+  shadow_dir = ShadowDirection(light, shadow_origin, to_light, u, v);
 
   const float diffuse = irradiance * cos_shading;
   Eigen::Vector3f contribution = diffuse * sp.albedo;
@@ -398,25 +411,31 @@ Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::V
   return contribution;
 }
 
-Eigen::Vector2f Tracer::SampleOffset(std::uint64_t pixel_key, int k) const {
-  const float jx = Uniform01(pixel_key, RandomStream::kPixelJitter, 2 * k);
-  const float jy = Uniform01(pixel_key, RandomStream::kPixelJitter, 2 * k + 1);
-  const int n = options_.samples_per_pixel;
-  if (n == 1) return {jx - 0.5f, jy - 0.5f};
-  if (strata_side_ > 0) {
-    const float inv = 1.0f / static_cast<float>(strata_side_);
-    return {(static_cast<float>(k % strata_side_) + jx) * inv - 0.5f,
-            (static_cast<float>(k / strata_side_) + jy) * inv - 0.5f};
+Eigen::Vector3f Tracer::ShadowDirection(const CamLight& light, const Eigen::Vector3f& origin,
+                                        const Eigen::Vector3f& to_light, float u, float v) const {
+  if (!light.is_point) return to_light;
+  Eigen::Vector3f target = light.position;
+  if (light.radius > 0.0f) {
+    // The disc faces the shaded point; (u, v) in [0,1)^2 maps onto it preserving area.
+    float x, y;
+    internal::ConcentricDisc(u, v, x, y);
+    // Orthonormal basis of the disc without square roots (Duff et al. 2017, "Building an
+    // orthonormal basis, revisited").
+    const Eigen::Vector3f& n = to_light;
+    const float sign = std::copysign(1.0f, n.z());
+    const float a = -1.0f / (sign + n.z());
+    const float b = n.x() * n.y() * a;
+    const Eigen::Vector3f t1(1.0f + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+    const Eigen::Vector3f t2(b, sign + n.y() * n.y() * a, -n.y());
+    target += light.radius * (x * t1 + y * t2);
   }
-  // N-rooks: one sample per column stratum and per row stratum; rows are the columns in an
-  // order that depends on the pixel (a multiplicative permutation, n coprime steps).
-  int step = 1 + static_cast<int>(Uniform01(pixel_key, RandomStream::kStrata, 0) * (n - 1));
-  while (std::gcd(step, n) != 1) step = step % (n - 1) + 1;
-  const int shift = static_cast<int>(Uniform01(pixel_key, RandomStream::kStrata, 1) * n);
-  const int row_stratum = (k * step + shift) % n;
-  const float inv = 1.0f / static_cast<float>(n);
-  return {(static_cast<float>(k) + jx) * inv - 0.5f,
-          (static_cast<float>(row_stratum) + jy) * inv - 0.5f};
+  return target - origin;
+}
+
+Eigen::Vector2f Tracer::SampleOffset(std::uint64_t pixel_key, int k) const {
+  float x, y;
+  pixel_strata_.Point(pixel_key, RandomStream::kPixelJitter, k, k, 0, x, y);
+  return {x - 0.5f, y - 0.5f};
 }
 
 // Fills lane i of a packet with a ray from `origin` along `dir` (unnormalised), t in [0, inf).
@@ -500,13 +519,60 @@ void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uin
       SetRay(shadow, i, shadow_origin, shadow_dir, tfar);
     }
     if (!any) continue;
+    const RTCRay8 first_rays = shadow;  // Embree overwrites tfar of the blocked lanes
     rtc_scene_.Occluded8(shadow_valid, shadow);
+    int blocked = 0, open = 0;
     for (int i = 0; i < count; ++i) {
       // Embree sets tfar to -inf where something blocks the ray.
+      if (shadow_valid[i]) ++(shadow.tfar[i] < 0.0f ? blocked : open);
+    }
+    const CamLight& light = lights_[li];
+    if (blocked > 0 && open > 0 && light.is_point && light.radius > 0.0f) {
+      std::array<std::uint64_t, kLanes> lane_keys;
+      for (int i = 0; i < kLanes; ++i) lane_keys[i] = keys[cols[i]];
+      std::array<float, kLanes> visible;
+      PenumbraVisibility(li, shadow_valid, first_rays, lane_keys.data(), samples, visible);
+      for (int i = 0; i < count; ++i) {
+        if (shadow_valid[i]) radiance[i] += visible[i] * contribution[i];
+      }
+      continue;
+    }
+    for (int i = 0; i < count; ++i) {
       if (shadow_valid[i] && shadow.tfar[i] >= 0.0f) radiance[i] += contribution[i];
     }
   }
   for (int i = 0; i < count; ++i) sums[cols[i]] += radiance[i];
+}
+
+void Tracer::PenumbraVisibility(size_t light_index, const int* valid, const RTCRay8& first_rays,
+                                const std::uint64_t* lane_keys, const int* lane_samples,
+                                std::array<float, kLanes>& visible) const {
+  const CamLight& light = lights_[light_index];
+  std::array<int, kLanes> open{};
+  for (int r = 0; r < kPenumbraRays; ++r) {
+    RTCRay8 rays = first_rays;
+    for (int i = 0; i < kLanes; ++i) {
+      if (!valid[i]) continue;
+      const Eigen::Vector3f origin(first_rays.org_x[i], first_rays.org_y[i], first_rays.org_z[i]);
+      const Eigen::Vector3f to_light = (light.position - origin).normalized();
+      const std::uint64_t key = lane_keys[i];
+      const std::uint64_t index =
+          (((static_cast<std::uint64_t>(light_index) << 16) + lane_samples[i]) << 8) + r;
+      float u, v;
+      penumbra_strata_.Point(key, RandomStream::kPenumbra, index, r, 0, u, v);
+      const Eigen::Vector3f dir = ShadowDirection(light, origin, to_light, u, v);
+      rays.dir_x[i] = dir.x();
+      rays.dir_y[i] = dir.y();
+      rays.dir_z[i] = dir.z();
+    }
+    rtc_scene_.Occluded8(valid, rays);
+    for (int i = 0; i < kLanes; ++i) {
+      if (valid[i] && rays.tfar[i] >= 0.0f) ++open[i];
+    }
+  }
+  for (int i = 0; i < kLanes; ++i) {
+    visible[i] = static_cast<float>(open[i]) / static_cast<float>(kPenumbraRays);
+  }
 }
 
 void Tracer::GroundTruthColumns(int row, int first, int count, StereoFrame& frame) const {
@@ -577,7 +643,8 @@ void Tracer::RenderRow(int row, StereoFrame& frame) const {
       }
       // RGB -> OpenCV's BGR order.
       for (int ch = 0; ch < 3; ++ch) {
-        out[col][2 - ch] = static_cast<unsigned char>(std::clamp(std::lround(level[ch]), 0L, 255L));
+        // Round half up; clamped first, so truncation of a non-negative value is exact.
+        out[col][2 - ch] = static_cast<unsigned char>(std::clamp(level[ch], 0.0f, 255.0f) + 0.5f);
       }
     }
   }
