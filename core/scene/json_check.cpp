@@ -87,7 +87,10 @@ class PathTracker : public nlohmann::json_sax<Json> {
 
 std::string JsonTypeName(const Json& j) {
   if (j.is_number()) return "a number";
-  if (j.is_string()) return "a string";
+  if (j.is_string()) {
+    const std::string& s = j.get_ref<const std::string&>();
+    return s.size() <= 24 ? "the string \"" + s + "\"" : "a string";
+  }
   if (j.is_boolean()) return "a boolean";
   if (j.is_array()) return "an array";
   if (j.is_object()) return "an object";

@@ -9,10 +9,12 @@
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/common/errors.h"
+#include "core/geometry/colour.h"
 #include "core/scene/textures.h"
 
 namespace ecvgrasp {
@@ -109,6 +111,11 @@ std::vector<MeshPart> LoadMeshFile(const fs::path& mesh_file, const MeshLoadOpti
     }
   }
 
+  std::string extension = mesh_file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool linear_vertex_colours = extension == ".gltf" || extension == ".glb";
+
   std::vector<MeshPart> parts;
   std::vector<cv::Mat> material_textures(scene->mNumMaterials);
   std::vector<bool> material_done(scene->mNumMaterials, false);
@@ -164,13 +171,17 @@ std::vector<MeshPart> LoadMeshFile(const fs::path& mesh_file, const MeshLoadOpti
       }
     }
     if (!material.texture && in.HasVertexColors(0)) {
-      // Vertex colours (linear RGB, as assimp gives them as floats) become the albedo per
-      // vertex; the material albedo is their mean for consumers that use one colour.
+      // Vertex colours become the albedo per vertex; the material albedo is their mean for
+      // consumers that use one colour. glTF stores them linear (its specification); PLY, OBJ
+      // and most other formats store display (sRGB) colours, usually as bytes.
       Eigen::Vector3f sum = Eigen::Vector3f::Zero();
       m.colours.reserve(in.mNumVertices);
       for (unsigned v = 0; v < in.mNumVertices; ++v) {
         const aiColor4D& c = in.mColors[0][v];
-        const Eigen::Vector3f rgb = Eigen::Vector3f(c.r, c.g, c.b).cwiseMax(0).cwiseMin(1);
+        Eigen::Vector3f rgb = Eigen::Vector3f(c.r, c.g, c.b).cwiseMax(0).cwiseMin(1);
+        if (!linear_vertex_colours) {
+          for (int k = 0; k < 3; ++k) rgb[k] = SrgbToLinear(rgb[k]);
+        }
         m.colours.push_back(rgb);
         sum += rgb;
       }

@@ -253,6 +253,39 @@ const char* TextureKindName(TextureSpec::Kind kind) {
   return "?";
 }
 
+bool operator==(const TextureSpec& a, const TextureSpec& b) {
+  return a.kind == b.kind && a.seed == b.seed && a.colour == b.colour && a.accents == b.accents &&
+         a.ink == b.ink && a.dark == b.dark && a.amplitude == b.amplitude &&
+         a.feature_size == b.feature_size && a.octaves == b.octaves &&
+         a.ring_spacing == b.ring_spacing && a.plank_width == b.plank_width && a.image == b.image;
+}
+
+std::ostream& operator<<(std::ostream& os, const TextureSpec& spec) {
+  os << TextureKindName(spec.kind) << "(";
+  if (spec.kind == TextureSpec::Kind::kImage) {
+    return os << (spec.image ? fmt::format("{}x{}", spec.image->cols, spec.image->rows) : "none")
+              << ")";
+  }
+  if (spec.kind != TextureSpec::Kind::kPlain) os << "seed=" << spec.seed << ", ";
+  os << fmt::format("colour=({:.3g},{:.3g},{:.3g})", spec.colour.x(), spec.colour.y(),
+                    spec.colour.z());
+  switch (spec.kind) {
+    case TextureSpec::Kind::kLabel:
+      os << ", accents=" << spec.accents.size();
+      break;
+    case TextureSpec::Kind::kWood:
+      os << ", ring_spacing=" << spec.ring_spacing << ", plank_width=" << spec.plank_width;
+      break;
+    case TextureSpec::Kind::kNoise:
+      os << ", amplitude=" << spec.amplitude << ", feature_size=" << spec.feature_size
+         << ", octaves=" << spec.octaves;
+      break;
+    default:
+      break;
+  }
+  return os << ")";
+}
+
 cv::Size TextureSizeFor(const Eigen::Vector2d& size_m, double texels_per_metre, int max_side) {
   double w = size_m.x() * texels_per_metre, h = size_m.y() * texels_per_metre;
   const double longer = std::max(w, h);

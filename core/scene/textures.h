@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ struct TextureSpec {
 };
 
 const char* TextureKindName(TextureSpec::Kind kind);
+// Field-wise equality (images compare by identity: the same loaded file).
+bool operator==(const TextureSpec& a, const TextureSpec& b);
+inline bool operator!=(const TextureSpec& a, const TextureSpec& b) { return !(a == b); }
+// e.g. "label(seed=11, colour=(0.89,0.86,0.79), accents=3)".
+std::ostream& operator<<(std::ostream& os, const TextureSpec& spec);
 
 // Texture size in texels for a surface of `size_m` (u, v extents in metres): the given density,
 // at least 2 texels, the longer side capped at `max_side` keeping the aspect ratio.

@@ -80,7 +80,7 @@ TEST(MeshLoader, PlyWithVertexColours) {
             "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
             "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
             "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
-            "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n0 0 1 255 255 255\n"
+            "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n0 0 1 128 128 128\n"
             "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
   const std::vector<MeshPart> parts = LoadMeshFile(dir / "tetra.ply");
   const Bounds b = Measure(parts);
@@ -88,12 +88,21 @@ TEST(MeshLoader, PlyWithVertexColours) {
   EXPECT_TRUE(b.hi.isApprox(Eigen::Vector3f::Ones()));
   ASSERT_EQ(parts.size(), 1u);
   ASSERT_EQ(parts[0].mesh.colours.size(), parts[0].mesh.vertices.size());
-  // The red corner at the origin keeps its colour.
+  // The red corner at the origin keeps its colour; PLY bytes are sRGB: 128 is 0.216 linear.
+  int checked = 0;
   for (size_t i = 0; i < parts[0].mesh.vertices.size(); ++i) {
-    if (parts[0].mesh.vertices[i].isZero()) {
-      EXPECT_TRUE(parts[0].mesh.colours[i].isApprox(Eigen::Vector3f(1, 0, 0)));
+    const Eigen::Vector3f& v = parts[0].mesh.vertices[i];
+    const Eigen::Vector3f& c = parts[0].mesh.colours[i];
+    if (v.isZero()) {
+      EXPECT_TRUE(c.isApprox(Eigen::Vector3f(1, 0, 0)));
+      ++checked;
+    }
+    if (v.isApprox(Eigen::Vector3f(0, 0, 1))) {
+      EXPECT_NEAR(c.x(), 0.2158f, 1e-3f);
+      ++checked;
     }
   }
+  EXPECT_GE(checked, 2);
   EXPECT_FALSE(parts[0].material.texture);
 }
 

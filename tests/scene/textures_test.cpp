@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "core/geometry/colour.h"
 
@@ -115,6 +116,14 @@ TEST(Textures, WoodAndNoiseAreSeededAndTextured) {
     EXPECT_GT(MeanGradient(a), 0.004) << TextureKindName(kind);
     EXPECT_GT(TexturedFraction(a, 10, 0.005), 0.8) << TextureKindName(kind);
   }
+}
+
+TEST(Textures, SpecsCompareAndPrint) {
+  EXPECT_EQ(Label(3), Label(3));
+  EXPECT_NE(Label(3), Label(4));
+  std::ostringstream os;
+  os << Label(3);
+  EXPECT_EQ(os.str(), "label(seed=3, colour=(0.9,0.88,0.8), accents=3)");
 }
 
 TEST(Textures, SizeFollowsDensityAndIsCapped) {
