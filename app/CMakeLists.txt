@@ -14,7 +14,8 @@ add_custom_command(
   COMMENT "Embedding report templates")
 
 ecvgrasp_library(ecv_app SOURCES commands.cpp pipeline.cpp report_writer.cpp ${EMBEDDED_CPP}
-                 DEPS ecv_scene ecv_render_embree ecv_overlay_gt ecv_io spdlog::spdlog fmt::fmt)
+                 DEPS ecv_scene ecv_render_embree ecv_stereo ecv_edges ecv_texture ecv_overlay_gt
+                      ecv_overlay_edges ecv_overlay_texture ecv_io spdlog::spdlog fmt::fmt)
 target_include_directories(ecv_app SYSTEM PRIVATE ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(ecv_app PRIVATE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -18,6 +18,7 @@
 #include "core/io/json_file.h"
 #include "core/io/output_dir.h"
 #include "core/scene/scene_loader.h"
+#include "core/stereo/rectify.h"
 #include "render/embree/stereo_renderer.h"
 
 namespace ecvgrasp {
@@ -88,7 +89,7 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
   if (!input.scene.empty()) {
     scene = LoadSceneWithSeed(input.scene, common);
   } else {
-    frame = ReadRectifiedPair(input.left, input.right, input.calib);
+    frame = LoadStereoPair(input.left, input.right, input.calib);
   }
   StagedOutputDir staged(out);
   if (scene) frame = RenderStereo(*scene, options.render);

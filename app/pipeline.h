@@ -8,7 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/edges/edge_branch.h"
 #include "core/io/stereo_frame.h"
+#include "core/texture/texture_branch.h"
 #include "render/embree/stereo_renderer.h"
 #include "render/overlay/layer.h"
 
@@ -16,11 +18,14 @@ namespace ecvgrasp {
 
 struct PipelineOptions {
   RenderOptions render;
+  EdgeBranchOptions edges;
+  TextureBranchOptions texture;
 };
 
 // Applies `--set` overrides (throws InputError on unknown stages/options or bad values) and
 // checks every stage's options.
 PipelineOptions MakePipelineOptions(const std::vector<std::string>& set);
+// {stage: {option: value}} for every stage, as used.
 nlohmann::json PipelineOptionsToJson(const PipelineOptions& options);
 
 struct AnalysisResult {
@@ -30,7 +35,7 @@ struct AnalysisResult {
   std::vector<std::pair<std::string, long>> headline_counts;  // for the index table
 };
 
-// Runs every ECV stage on the frame. Layers are drawn only when `draw_layers`.
+// Runs both ECV branches on the frame. Layers are drawn only when `draw_layers`.
 AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
                             bool draw_layers);
 

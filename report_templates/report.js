@@ -6,14 +6,14 @@
   document.documentElement.classList.remove('no-js');
   var buttons = Array.prototype.slice.call(document.querySelectorAll('[data-layer]'));
   if (buttons.length === 0) return;
-  function show(id) {
+  function show(id, remember) {
     buttons.forEach(function (b) {
       var on = b.getAttribute('data-layer') === id;
       b.setAttribute('aria-pressed', on ? 'true' : 'false');
       var panel = document.getElementById('layer-' + b.getAttribute('data-layer'));
       if (panel) panel.classList.toggle('active', on);
     });
-    if (history.replaceState) history.replaceState(null, '', '#layer-' + id);
+    if (remember && history.replaceState) history.replaceState(null, '', '#layer-' + id);
   }
   function current() {
     for (var i = 0; i < buttons.length; i++) {
@@ -22,7 +22,7 @@
     return 0;
   }
   buttons.forEach(function (b) {
-    b.addEventListener('click', function () { show(b.getAttribute('data-layer')); });
+    b.addEventListener('click', function () { show(b.getAttribute('data-layer'), true); });
   });
   document.addEventListener('keydown', function (e) {
     if (e.target && (e.target.tagName === 'INPUT' || e.target.tagName === 'TEXTAREA')) return;
@@ -31,10 +31,10 @@
     else if (e.key === 'ArrowUp' || e.key === 'ArrowLeft') i = Math.max(0, i - 1);
     else return;
     e.preventDefault();
-    show(buttons[i].getAttribute('data-layer'));
+    show(buttons[i].getAttribute('data-layer'), true);
     buttons[i].focus();
   });
   var fromHash = (location.hash || '').replace(/^#layer-/, '');
   var known = buttons.some(function (b) { return b.getAttribute('data-layer') === fromHash; });
-  show(known ? fromHash : buttons[0].getAttribute('data-layer'));
+  show(known ? fromHash : buttons[0].getAttribute('data-layer'), false);
 })();
