@@ -165,7 +165,7 @@ class BoxOnTable : public ::testing::Test {
     plain.albedo = Eigen::Vector3f::Constant(0.5f);
     scene_ = new Scene(MakeTableScene(MakeRig(320, 240, {0, -0.6, 0.5}, {0, 0, 0.03}), plain));
     scene_->lights.front().position = {0.4, 0, 0.6};
-    scene_->lights.front().radius = 0.01;
+    scene_->lights.front().radius = 0.04;  // a penumbra several pixels wide
     Material box;
     box.albedo = {0.6f, 0.3f, 0.2f};
     AddObject(*scene_, "cube", MakeBox({0.1, 0.1, 0.1}), box,
@@ -252,6 +252,41 @@ TEST_F(BoxOnTable, TablePixelInTheBoxShadowIsDarkerThanALitOne) {
   options.shadows = false;
   const cv::Mat unshadowed = LinearGrey(RenderStereo(*scene_, options).left);
   EXPECT_GT(PatchMean(unshadowed, Project(in_shadow)), 0.8 * lit_level);
+}
+
+// Visibility of the light, V = (image - ambient only) / (unshadowed - ambient only), in the
+// cube's penumbra: at 4 samples per pixel it must be close to a 36-sample reference, i.e.
+// smooth rather than grainy. One stratified shadow ray per sample gives an RMS error of 0.165
+// here; with the extra rays where a packet straddles the penumbra it is about 0.07.
+TEST_F(BoxOnTable, PenumbraIsSmoothAtFourSamplesPerPixel) {
+  ASSERT_EQ(RenderOptions{}.samples_per_pixel, 4);
+  RenderOptions reference_options = NoNoise();
+  reference_options.samples_per_pixel = 36;
+  const cv::Mat reference = LinearGrey(RenderStereo(*scene_, reference_options).left);
+  RenderOptions unshadowed_options = NoNoise();
+  unshadowed_options.shadows = false;
+  const cv::Mat unshadowed = LinearGrey(RenderStereo(*scene_, unshadowed_options).left);
+  Scene unlit = *scene_;
+  unlit.lights.clear();
+  const cv::Mat ambient = LinearGrey(RenderStereo(unlit, NoNoise()).left);
+  const cv::Mat image = LinearGrey(frame_->left);
+
+  double sum2 = 0;
+  int n = 0;
+  for (int r = 0; r < image.rows; ++r) {
+    for (int c = 0; c < image.cols; ++c) {
+      if (frame_->gt.ids.at<std::uint16_t>(r, c) != kGroundTruthTable) continue;
+      const double direct = unshadowed.at<float>(r, c) - ambient.at<float>(r, c);
+      if (direct < 0.05) continue;
+      const double v_ref = (reference.at<float>(r, c) - ambient.at<float>(r, c)) / direct;
+      if (v_ref < 0.1 || v_ref > 0.9) continue;
+      const double v = (image.at<float>(r, c) - ambient.at<float>(r, c)) / direct;
+      sum2 += (v - v_ref) * (v - v_ref);
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 100) << "no penumbra to measure";
+  EXPECT_LT(std::sqrt(sum2 / n), 0.09) << n << " penumbra pixels";
 }
 
 // A textured plane parallel to the image plane at Z = 0.5 m: with fx = 300 px and B = 0.12 m
