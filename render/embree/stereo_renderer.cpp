@@ -657,27 +657,18 @@ void Tracer::RenderRow(int row, StereoFrame& frame) const {
 
 StereoFrame RenderStereo(const Scene& scene, const RenderOptions& options) {
   options.Check();
-  Tracer tracer(scene, options);
-  const PinholeCamera& camera = scene.rig.camera;
-  StereoFrame frame;
-  frame.left.create(camera.height, camera.width, CV_8UC3);
-  frame.right.create(camera.height, camera.width, CV_8UC3);
-  frame.gt.depth.create(camera.height, camera.width, CV_32FC1);
-  frame.gt.ids.create(camera.height, camera.width, CV_16UC1);
-  frame.gt.normals.create(camera.height, camera.width, CV_32FC3);
-
-  frame.rig = scene.rig;
-  // The table top is the world plane z = 0 with normal +z; in the left camera frame
-  // n_cam = R_cam_from_world * e_z, and the plane passes through the world origin.
-  const Eigen::Isometry3d cam_from_world = scene.rig.world_from_cam->inverse();
-  const Eigen::Vector3d n_cam = cam_from_world.linear() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d origin_in_cam = cam_from_world.translation();
-  frame.rig.table_plane_in_cam =
-      Eigen::Vector4d(n_cam.x(), n_cam.y(), n_cam.z(), -n_cam.dot(origin_in_cam));
-
   const int concurrency = options.threads > 0 ? options.threads : tbb::task_arena::automatic;
   tbb::task_arena arena(concurrency);
+  StereoFrame frame;
   arena.execute([&] {
+    // Built inside the arena so that Embree's BVH build also keeps to `threads`.
+    const Tracer tracer(scene, options);
+    const PinholeCamera& camera = scene.rig.camera;
+    frame.left.create(camera.height, camera.width, CV_8UC3);
+    frame.right.create(camera.height, camera.width, CV_8UC3);
+    frame.gt.depth.create(camera.height, camera.width, CV_32FC1);
+    frame.gt.ids.create(camera.height, camera.width, CV_16UC1);
+    frame.gt.normals.create(camera.height, camera.width, CV_32FC3);
     tbb::parallel_for(tbb::blocked_range<int>(0, camera.height, 2),
                       [&](const tbb::blocked_range<int>& rows) {
                         // Embree asks for flush-to-zero and denormals-are-zero (denormal
@@ -688,6 +679,15 @@ StereoFrame RenderStereo(const Scene& scene, const RenderOptions& options) {
                         _mm_setcsr(csr);
                       });
   });
+
+  frame.rig = scene.rig;
+  // The table top is the world plane z = 0 with normal +z; in the left camera frame
+  // n_cam = R_cam_from_world * e_z, and the plane passes through the world origin.
+  const Eigen::Isometry3d cam_from_world = scene.rig.world_from_cam->inverse();
+  const Eigen::Vector3d n_cam = cam_from_world.linear() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d origin_in_cam = cam_from_world.translation();
+  frame.rig.table_plane_in_cam =
+      Eigen::Vector4d(n_cam.x(), n_cam.y(), n_cam.z(), -n_cam.dot(origin_in_cam));
   return frame;
 }
 
