@@ -435,6 +435,24 @@ TEST_F(DemoLike, ExposureLooksLikeACameraImage) {
   }
 }
 
+// Every sample count renders the same picture up to anti-aliasing differences: grids for
+// square counts and N-rooks for the others (and the 8-ray packets then straddle pixels).
+TEST_F(DemoLike, AnySampleCountConvergesToTheSameImage) {
+  RenderOptions reference_options = NoNoise();
+  reference_options.samples_per_pixel = 16;
+  const StereoFrame reference = RenderStereo(*scene_, reference_options);
+  for (int spp : {1, 3, 7, 9}) {
+    RenderOptions options = NoNoise();
+    options.samples_per_pixel = spp;
+    const StereoFrame frame = RenderStereo(*scene_, options);
+    cv::Mat diff;
+    cv::absdiff(frame.left, reference.left, diff);
+    const double mean_diff = cv::mean(diff.reshape(1))[0];
+    EXPECT_LT(mean_diff, spp == 1 ? 4.5 : 1.5) << spp << " samples per pixel";
+    EXPECT_EQ(cv::norm(frame.gt.ids, reference.gt.ids, cv::NORM_INF), 0.0);
+  }
+}
+
 // Noise on a flat grey table: (noisy - clean) has the model's standard deviation, zero mean,
 // and is independent between the eyes.
 TEST(RenderNoise, AdditiveAndShotNoiseHaveTheModelsSigma) {
