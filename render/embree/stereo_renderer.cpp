@@ -61,6 +61,7 @@ struct CamMesh {
   std::vector<Eigen::Vector3f> colours;   // per-vertex linear RGB albedo; empty = material's
   std::vector<Eigen::Vector3i> triangles;
   std::vector<Eigen::Vector3f> face_normals;  // unit, from the winding (counter-clockwise)
+  std::vector<char> smooth;  // per triangle: its vertex normals differ from the face normal
   const Material* material = nullptr;
   TextureView texture;  // the material's texture, if any
   std::uint16_t gt_id = kGroundTruthNothing;
@@ -146,6 +147,15 @@ CamMesh ToCameraFrame(const Scene& scene, const MeshPart& part,
     const float len = n.norm();
     // Degenerate triangles are never hit; any unit vector keeps the arithmetic finite.
     out.face_normals.push_back(len > 0.0f ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ());
+  }
+  out.smooth.reserve(out.triangles.size());
+  for (size_t t = 0; t < out.triangles.size(); ++t) {
+    bool smooth = false;
+    for (int k = 0; k < 3 && !out.normals.empty(); ++k) {
+      // Flat faces (a box's, a table's) skip the interpolation; orientation does not matter.
+      smooth |= std::abs(out.normals[out.triangles[t][k]].dot(out.face_normals[t])) < 1.0f - 1e-6f;
+    }
+    out.smooth.push_back(smooth);
   }
   const float shininess = std::max(1.0f, part.material.shininess);
   out.highlight_cutoff = std::pow(1e-4f, 1.0f / shininess);
@@ -236,7 +246,7 @@ class Tracer {
   SurfacePoint Evaluate(const RTCRayHit8& packet, int lane, bool need_albedo) const;
   // Radiance a light adds at `sp` if nothing blocks it (zero when it is behind the surface)
   // and the shadow ray that decides whether it does (origin + t * dir, t in (0, tfar)).
-  Eigen::Vector3f LightContribution(const SurfacePoint& sp, const Eigen::Vector3f& to_eye,
+  Eigen::Vector3f LightContribution(const SurfacePoint& sp, const Eigen::Vector3f& eye,
                                     size_t light_index, std::uint64_t pixel_key, int sample,
                                     Eigen::Vector3f& shadow_origin, Eigen::Vector3f& shadow_dir,
                                     float& shadow_tfar) const;
@@ -338,7 +348,7 @@ SurfacePoint Tracer::Evaluate(const RTCRayHit8& packet, int lane, bool need_albe
   const float side = winding_normal.dot(dir) > 0.0f ? -1.0f : 1.0f;
   sp.geometric_normal = side * winding_normal;
   sp.shading_normal = sp.geometric_normal;
-  if (!mesh.normals.empty()) {
+  if (mesh.smooth[prim]) {
     Eigen::Vector3f n =
         b0 * mesh.normals[tri[0]] + b1 * mesh.normals[tri[1]] + b2 * mesh.normals[tri[2]];
     // Normals from files may disagree with the winding; the winding decides the outside.
@@ -361,7 +371,7 @@ SurfacePoint Tracer::Evaluate(const RTCRayHit8& packet, int lane, bool need_albe
   return sp;
 }
 
-Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::Vector3f& to_eye,
+Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::Vector3f& eye,
                                           size_t light_index, std::uint64_t pixel_key, int sample,
                                           Eigen::Vector3f& shadow_origin,
                                           Eigen::Vector3f& shadow_dir, float& shadow_tfar) const {
@@ -370,9 +380,9 @@ Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::V
   float irradiance;
   if (light.is_point) {
     const Eigen::Vector3f delta = light.position - sp.position;
-    const float dist2 = delta.squaredNorm();
-    to_light = delta / std::sqrt(dist2);
-    irradiance = light.intensity / dist2;  // 1/r^2 relative to 1 m
+    const float inv_dist = 1.0f / delta.norm();
+    to_light = delta * inv_dist;
+    irradiance = light.intensity * inv_dist * inv_dist;  // 1/r^2 relative to 1 m
   } else {
     to_light = light.to_light;
     irradiance = light.intensity;
@@ -382,8 +392,8 @@ Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::V
   if (cos_geometric <= 0.0f || cos_shading <= 0.0f) return Eigen::Vector3f::Zero();
 
   // Shadow rays start slightly off the surface so they do not hit it again: 50 um plus a
-  // part relative to the distance covers float rounding at table-top distances.
-  const float offset = 5e-5f + 2e-5f * sp.position.norm();
+  // part relative to the depth covers float rounding at table-top distances.
+  const float offset = 5e-5f + 2e-5f * sp.position.z();
   shadow_origin = sp.position + offset * sp.geometric_normal;
   shadow_tfar = light.is_point ? 1.0f - 1e-4f : std::numeric_limits<float>::infinity();
   float u = 0.5f, v = 0.5f;
@@ -401,7 +411,7 @@ Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::V
   Eigen::Vector3f contribution = diffuse * sp.albedo;
   const Material& material = *sp.mesh->material;
   if (material.specular > 0.0f) {
-    const Eigen::Vector3f half = (to_light + to_eye).normalized();
+    const Eigen::Vector3f half = (to_light + (eye - sp.position).normalized()).normalized();
     const float cos_half = sp.shading_normal.dot(half);
     // pow() only where the highlight is visible at all (it costs more than a shadow ray).
     if (cos_half > sp.mesh->highlight_cutoff) {
@@ -482,7 +492,6 @@ void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uin
 
   std::array<SurfacePoint, kLanes> points;
   std::array<Eigen::Vector3f, kLanes> radiance;
-  std::array<Eigen::Vector3f, kLanes> to_eye;
   std::array<bool, kLanes> hit{};
   for (int i = 0; i < count; ++i) {
     hit[i] = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
@@ -492,7 +501,6 @@ void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uin
     }
     points[i] = Evaluate(packet, i, true);
     radiance[i] = points[i].albedo * static_cast<float>(scene_.ambient);
-    to_eye[i] = (origin - points[i].position).normalized();
   }
 
   for (size_t li = 0; li < lights_.size(); ++li) {
@@ -505,7 +513,7 @@ void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uin
       Eigen::Vector3f shadow_origin = origin, shadow_dir = Eigen::Vector3f::UnitZ();
       float tfar = 0.0f;
       if (i < count && hit[i]) {
-        contribution[i] = LightContribution(points[i], to_eye[i], li, keys[cols[i]], samples[i],
+        contribution[i] = LightContribution(points[i], origin, li, keys[cols[i]], samples[i],
                                             shadow_origin, shadow_dir, tfar);
         if (tfar > 0.0f) {
           if (options_.shadows) {
