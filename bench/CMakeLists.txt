@@ -11,3 +11,13 @@ foreach(b render_bench edges_bench texture_bench scene_bench)
     target_link_libraries(${b} PRIVATE ecv_bench_support benchmark::benchmark)
   endif()
 endforeach()
+
+# The texture benchmark also runs the texture branch.
+if(TARGET texture_bench)
+  target_link_libraries(texture_bench PRIVATE ecv_texture)
+endif()
+
+# The edge benchmark also runs the edge branch.
+if(TARGET edges_bench)
+  target_link_libraries(edges_bench PRIVATE ecv_edges)
+endif()

@@ -16,8 +16,8 @@
 namespace ecvgrasp {
 
 struct DisparityOptions {
-  double z_min = 0.4;   // m, nearest depth searched (largest disparity)
-  double z_max = 1.6;   // m, farthest depth searched (smallest disparity)
+  double z_min = 0.45;  // m, nearest depth searched (largest disparity)
+  double z_max = 1.4;   // m, farthest depth searched (smallest disparity)
   int block_size = 5;   // px, odd, SGBM matching window
   int uniqueness = 10;  // %, best cost must beat the second best by this margin
   int lr_max_diff = 1;  // px, left-right consistency tolerance (SGBM disp12MaxDiff)

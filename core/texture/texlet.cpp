@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/utility.hpp>
 
 #include "core/common/errors.h"
 #include "core/geometry/colour.h"
@@ -22,6 +23,7 @@ void Fail(const char* field, const std::string& what) {
 bool InUnit(double x) { return x >= 0 && x <= 1; }
 
 constexpr double kDegToRad = M_PI / 180.0;
+const double kInvSqrt3 = 1.0 / std::sqrt(3.0);
 
 }  // namespace
 
@@ -80,14 +82,23 @@ void HexGrid::Neighbour(int row, int col, int k, int& nrow, int& ncol) const {
   ncol = col + d[k][1];
 }
 
+namespace {
+// Nearest integer, halves up; cheaper than std::lround in the per-pixel path.
+inline int RoundInt(double x) {
+  const double y = x + 0.5;
+  const int i = static_cast<int>(y);
+  return y < i ? i - 1 : i;
+}
+}  // namespace
+
 void HexGrid::CellOf(double u, double v, int& row, int& col) const {
-  const int r0 = static_cast<int>(std::lround((v + 0.5 - 0.5 * row_pitch) / row_pitch));
+  const int r0 = RoundInt((v + 0.5 - 0.5 * row_pitch) / row_pitch);
   double best = 1e300;
   row = 0;
   col = 0;
   for (int r = r0 - 1; r <= r0 + 1; ++r) {
     const double shift = (r & 1) ? 0.5 * col_pitch : 0.0;
-    const int c = static_cast<int>(std::lround((u + 0.5 - 0.5 * col_pitch - shift) / col_pitch));
+    const int c = RoundInt((u + 0.5 - 0.5 * col_pitch - shift) / col_pitch);
     const Eigen::Vector2d centre = Centre(r, c);
     const double d2 = (centre - Eigen::Vector2d(u, v)).squaredNorm();
     if (d2 < best) {
@@ -163,53 +174,50 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
   const HexGrid grid = HexGrid::For(left_bgr.cols, left_bgr.rows, options);
   const int ncells = grid.rows * grid.cols;
 
-  // Bucket the pixels by cell (counting sort), so each cell's pixels are contiguous.
-  std::vector<int> cell_of(static_cast<size_t>(left_bgr.rows) * left_bgr.cols, -1);
-  std::vector<int> count(ncells + 1, 0);
-  for (int r = 0; r < left_bgr.rows; ++r) {
-    for (int c = 0; c < left_bgr.cols; ++c) {
-      int gr, gc;
-      grid.CellOf(c, r, gr, gc);
-      if (!grid.Contains(gr, gc)) continue;
-      const int cell = gr * grid.cols + gc;
-      cell_of[static_cast<size_t>(r) * left_bgr.cols + c] = cell;
-      ++count[cell + 1];
-    }
-  }
-  for (int i = 0; i < ncells; ++i) count[i + 1] += count[i];
-  std::vector<int> order(count[ncells]);
-  {
-    std::vector<int> fill(count.begin(), count.end() - 1);
-    for (size_t p = 0; p < cell_of.size(); ++p) {
-      if (cell_of[p] >= 0) order[fill[cell_of[p]]++] = static_cast<int>(p);
-    }
-  }
-
   const float* lut = SrgbByteToLinearTable();
   const double full_area = 1.5 * std::sqrt(3.0) * grid.radius * grid.radius;
   const PinholeCamera& cam = rig.camera;
-  std::vector<Texlet> texlets;
-  std::vector<int> texlet_of_cell(ncells, -1);
-  std::vector<CellPixel> px;
-  std::vector<char> use;
-  std::vector<float> ds;
-  for (int cell = 0; cell < ncells; ++cell) {
-    const int begin = count[cell], end = count[cell + 1];
-    const int n = end - begin;
-    if (n < options.min_cell_fraction * full_area || n < 3) continue;
+  // One cell's texlet; false when the cell has too little matched, planar support.
+  auto make_texlet = [&](int cell, std::vector<CellPixel>& px, std::vector<char>& use,
+                         std::vector<float>& ds, Texlet& out) -> bool {
+    // The cell's pixels: those strictly inside its hexagon (the Voronoi cell of the hex
+    // lattice), and on its boundary those whose nearest centre it is.
+    const int row = cell / grid.cols, col = cell % grid.cols;
+    const Eigen::Vector2d centre = grid.Centre(row, col);
+    const double half_width = 0.5 * grid.col_pitch;
+    const int u0 = std::max(0, static_cast<int>(std::floor(centre.x() - half_width)));
+    const int u1 =
+        std::min(left_bgr.cols - 1, static_cast<int>(std::ceil(centre.x() + half_width)));
+    const int v0 = std::max(0, static_cast<int>(std::floor(centre.y() - grid.radius)));
+    const int v1 =
+        std::min(left_bgr.rows - 1, static_cast<int>(std::ceil(centre.y() + grid.radius)));
     px.clear();
+    int n = 0;
     Eigen::Vector3d colour = Eigen::Vector3d::Zero();
-    for (int i = begin; i < end; ++i) {
-      const int p = order[i];
-      const int r = p / left_bgr.cols, c = p % left_bgr.cols;
-      const cv::Vec3b bgr = left_bgr.at<cv::Vec3b>(r, c);
-      colour += Eigen::Vector3d(lut[bgr[2]], lut[bgr[1]], lut[bgr[0]]);
-      const float d = disparity.at<float>(r, c);
-      if (std::isfinite(d) && d > 0)
-        px.push_back({static_cast<float>(c), static_cast<float>(r), d});
+    for (int v = v0; v <= v1; ++v) {
+      const cv::Vec3b* bgr_row = left_bgr.ptr<cv::Vec3b>(v);
+      const float* d_row = disparity.ptr<float>(v);
+      const double dy = std::abs(v - centre.y());
+      for (int u = u0; u <= u1; ++u) {
+        const double dx = std::abs(u - centre.x());
+        const bool inside = dx < half_width - 1e-6 && dx * kInvSqrt3 + dy < grid.radius - 1e-6;
+        if (!inside) {
+          int r, c;
+          grid.CellOf(u, v, r, c);
+          if (r != row || c != col) continue;
+        }
+        ++n;
+        const cv::Vec3b bgr = bgr_row[u];
+        colour += Eigen::Vector3d(lut[bgr[2]], lut[bgr[1]], lut[bgr[0]]);
+        const float d = d_row[u];
+        if (std::isfinite(d) && d > 0) {
+          px.push_back({static_cast<float>(u), static_cast<float>(v), d});
+        }
+      }
     }
+    if (n < options.min_cell_fraction * full_area || n < 3) return false;
     const double valid_fraction = static_cast<double>(px.size()) / n;
-    if (valid_fraction < options.min_valid_fraction || px.size() < 3) continue;
+    if (valid_fraction < options.min_valid_fraction || px.size() < 3) return false;
 
     // Robust disparity: the median, then a plane through the pixels near it, then a refit on
     // the plane's inliers. A plane in disparity space is a plane in 3D (d = f B / z is affine
@@ -218,14 +226,12 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     for (size_t i = 0; i < px.size(); ++i) ds[i] = px[i].d;
     std::nth_element(ds.begin(), ds.begin() + ds.size() / 2, ds.end());
     const double median = ds[ds.size() / 2];
-    const int row = cell / grid.cols, col = cell % grid.cols;
-    const Eigen::Vector2d centre = grid.Centre(row, col);
     // Wide first gate: a slanted face changes disparity by up to ~0.6 px per px.
     const double gate = std::max(2.0 * options.inlier_tolerance, 0.6 * grid.radius);
     use.assign(px.size(), 0);
     for (size_t i = 0; i < px.size(); ++i) use[i] = std::abs(px[i].d - median) <= gate;
     DisparityPlane plane = FitDisparityPlane(px, use, centre.x(), centre.y());
-    if (!plane.ok) continue;
+    if (!plane.ok) return false;
     for (int pass = 0; pass < 2; ++pass) {
       for (size_t i = 0; i < px.size(); ++i) {
         use[i] = std::abs(px[i].d - plane.At(px[i].u, px[i].v)) <= options.inlier_tolerance;
@@ -233,7 +239,7 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
       plane = FitDisparityPlane(px, use, centre.x(), centre.y());
       if (!plane.ok) break;
     }
-    if (!plane.ok) continue;
+    if (!plane.ok) return false;
     int inliers = 0;
     double ss = 0;
     Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
@@ -244,10 +250,10 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
       ss += std::pow(px[i].d - plane.At(px[i].u, px[i].v), 2);
     }
     const double inlier_fraction = static_cast<double>(inliers) / px.size();
-    if (inlier_fraction < options.min_inlier_fraction || inliers < 3) continue;
+    if (inlier_fraction < options.min_inlier_fraction || inliers < 3) return false;
     centroid /= inliers;
     const double d_at = plane.At(centroid.x(), centroid.y());
-    if (!(d_at > 0)) continue;
+    if (!(d_at > 0)) return false;
 
     Texlet t;
     t.grid_row = row;
@@ -262,15 +268,34 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     // n ~ (a, b fy / fx, c0 / fx).
     const double c0 = plane.At(cam.cx, cam.cy);
     Eigen::Vector3d normal(plane.a, plane.b * cam.fy / cam.fx, c0 / cam.fx);
-    if (!(normal.norm() > 0) || !normal.allFinite()) continue;
+    if (!(normal.norm() > 0) || !normal.allFinite()) return false;
     normal.normalize();
     if (normal.dot(t.position) > 0) normal = -normal;
     t.normal = normal;
     t.confidence = valid_fraction * inlier_fraction;
     t.plane_rms = std::sqrt(ss / inliers);
-    t.id = TexletId(static_cast<int>(texlets.size()));
-    texlet_of_cell[cell] = t.id.value;
-    texlets.push_back(std::move(t));
+    out = std::move(t);
+    return true;
+  };
+  // Cells are independent: fill per-cell slots in parallel, then number them in cell order so
+  // the output does not depend on the thread count.
+  std::vector<Texlet> slots(ncells);
+  std::vector<char> made(ncells, 0);
+  cv::parallel_for_(cv::Range(0, ncells), [&](const cv::Range& range) {
+    std::vector<CellPixel> px;
+    std::vector<char> use;
+    std::vector<float> ds;
+    for (int cell = range.start; cell < range.end; ++cell) {
+      made[cell] = make_texlet(cell, px, use, ds, slots[cell]) ? 1 : 0;
+    }
+  });
+  std::vector<Texlet> texlets;
+  std::vector<int> texlet_of_cell(ncells, -1);
+  for (int cell = 0; cell < ncells; ++cell) {
+    if (!made[cell]) continue;
+    slots[cell].id = TexletId(static_cast<int>(texlets.size()));
+    texlet_of_cell[cell] = slots[cell].id.value;
+    texlets.push_back(std::move(slots[cell]));
   }
 
   // Grid neighbours, then the 3D links that survive.
