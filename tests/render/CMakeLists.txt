@@ -1,5 +1,10 @@
 # SPDX-License-Identifier: MIT
+# Scenes built in code (planes, boxes, cylinders, procedural textures, rigs): other test folders
+# may link this to render their own ground-truth scenes.
+add_library(ecv_render_test_scenes STATIC render_test_scenes.cpp)
+target_compile_options(ecv_render_test_scenes PRIVATE ${ECVGRASP_WARNINGS})
+target_link_libraries(ecv_render_test_scenes PUBLIC ecv_scene)
+
 ecvgrasp_test(render_embree_test
               SOURCES stereo_renderer_test.cpp demo_scenes_test.cpp sampling_test.cpp
-                      render_test_scenes.cpp
-              DEPS ecv_render_embree ecv_scene)
+              DEPS ecv_render_embree ecv_render_test_scenes ecv_scene)
