@@ -129,9 +129,9 @@ TEST(Cli, MalformedScenesAreExitTwoNamingFileAndFieldWithNoOutput) {
     SCOPED_TRACE(scene.string());
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(Lines(r.err), 1) << r.err;
-    const std::string named = c.value("names_file", scene.filename().string());
+    const std::string named = c.value("offending_file", scene.filename().string());
     EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(c.at("field").get<std::string>()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.at("field_substring").get<std::string>()), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0)
