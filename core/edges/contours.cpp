@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 #include <unordered_map>
 
 #include <Eigen/Eigenvalues>
@@ -19,11 +20,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-
-struct Link {
-  int other = -1;
-  double score = std::numeric_limits<double>::infinity();
-};
 
 // Spatial hash of segment positions with cells of `cell` metres.
 class Grid {
@@ -144,19 +140,23 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
   const double max_angle = options.max_link_angle * kDeg;
   const double max_turn = options.max_direction_change * kDeg;
 
-  // Best link at each end of every segment: end 1 ahead along its tangent, end 0 behind.
-  // Collinearity and co-circularity are judged in the left image, where orientations are
-  // accurate to a fraction of a degree; proximity in 3D (relative to depth) keeps links from
-  // jumping across depth discontinuities.
-  std::vector<std::array<Link, 2>> best(n);
+  // Candidate links between segment ends: end 1 lies ahead along a segment's tangent, end 0
+  // behind. Collinearity and co-circularity are judged in the left image, where orientations
+  // are accurate to a fraction of a degree; proximity in 3D (relative to depth) keeps links
+  // from jumping across depth discontinuities.
+  struct Candidate {
+    double score;
+    int i, end_i, j, end_j;
+  };
+  std::vector<Candidate> links;
   const Grid grid(segments, options.max_link_distance * max_len);
   for (int i = 0; i < n; ++i) {
     const LineSegment3D& a = segments[i];
-    const double radius = options.max_link_distance * a.length;
     const Eigen::Vector2d ta(std::cos(a.orientation_left), std::sin(a.orientation_left));
     grid.ForNear(a.position, [&](int j) {
-      if (j == i) return;
+      if (j <= i) return;  // each pair once
       const LineSegment3D& b = segments[j];
+      const double radius = options.max_link_distance * std::max(a.length, b.length);
       const double dist = (b.position - a.position).norm();
       if (dist > radius || dist < 1e-9) return;
       const Eigen::Vector2d v2 = b.position_left - a.position_left;
@@ -177,21 +177,19 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
       if (e > options.max_colour_distance) return;
       const double score = dist / radius + ai / max_angle + aj / max_angle + 0.5 * turn / max_turn +
                            e / options.max_colour_distance;
-      const int end = v2.dot(ta) > 0 ? 1 : 0;
-      if (score < best[i][end].score) best[i][end] = Link{j, score};
+      links.push_back(Candidate{score, i, v2.dot(ta) > 0 ? 1 : 0, j, -v2.dot(tb) > 0 ? 1 : 0});
     });
   }
-  // Keep mutual links only: every segment then has at most one neighbour per end.
+  // Greedy by affinity: the best remaining link whose two ends are still free. Every segment
+  // then has at most one neighbour per end, i.e. the links form chains.
+  std::sort(links.begin(), links.end(), [](const Candidate& x, const Candidate& y) {
+    return x.score != y.score ? x.score < y.score : std::tie(x.i, x.j) < std::tie(y.i, y.j);
+  });
   std::vector<std::array<int, 2>> next(n, {-1, -1});
-  for (int i = 0; i < n; ++i) {
-    for (int end = 0; end < 2; ++end) {
-      const int j = best[i][end].other;
-      if (j < 0) continue;
-      const Eigen::Vector2d tj(std::cos(segments[j].orientation_left),
-                               std::sin(segments[j].orientation_left));
-      const int back_end = (segments[i].position_left - segments[j].position_left).dot(tj) > 0;
-      if (best[j][back_end].other == i) next[i][end] = j;
-    }
+  for (const Candidate& c : links) {
+    if (next[c.i][c.end_i] >= 0 || next[c.j][c.end_j] >= 0) continue;
+    next[c.i][c.end_i] = c.j;
+    next[c.j][c.end_j] = c.i;
   }
   // Walk the chains: start at chain ends, then break the remaining cycles anywhere.
   std::vector<bool> used(n, false);

@@ -44,7 +44,7 @@ struct ContourOptions {
   // Distances are in units of the segments' own length (the fixed 2D primitive length
   // back-projected at their depth), so they scale with depth and image size. Angles are
   // measured in the left image, where orientations are accurate.
-  double max_link_distance = 3.5;   // segment lengths: farthest neighbour to link (3D distance)
+  double max_link_distance = 4.5;   // segment lengths: farthest neighbour to link (3D distance)
   double max_link_angle = 20.0;     // deg: between each 2D tangent and the connecting vector
   double max_direction_change = 30.0;  // deg: between the two 2D tangents
   double max_colour_distance = 25.0;   // Delta E: on the better-matching side

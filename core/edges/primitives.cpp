@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <tuple>
 
@@ -26,7 +27,9 @@ double RadialFilter(double r, double wavelength, double bandwidth) {
   const double lb = std::log(bandwidth);
   const double lr = std::log(r / f0);
   const double log_gabor = std::exp(-(lr * lr) / (2 * lb * lb));
-  const double low_pass = 1.0 / (1.0 + std::pow(r / 0.45, 30));
+  // (r / 0.45)^30 by repeated squaring: ^2 ^4 ^8 ^16, then ^16 * ^8 * ^4 * ^2.
+  const double q2 = (r / 0.45) * (r / 0.45), q4 = q2 * q2, q8 = q4 * q4, q16 = q8 * q8;
+  const double low_pass = 1.0 / (1.0 + q16 * q8 * q4 * q2);
   return log_gabor * low_pass;
 }
 
@@ -67,6 +70,33 @@ double StepAmplitude(double wavelength, double bandwidth) {
   return a;
 }
 
+// The radial filter sampled on a w x h DFT grid and normalised to step-contrast units; both
+// images of a pair (and every frame of a size) share it.
+std::shared_ptr<const cv::Mat> RadialFilterImage(int w, int h, double wavelength, double bandwidth) {
+  static std::mutex mutex;
+  static std::map<std::tuple<int, int, double, double>, std::shared_ptr<const cv::Mat>> cache;
+  const auto key = std::make_tuple(w, h, wavelength, bandwidth);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+  }
+  const double norm = 1.0 / StepAmplitude(wavelength, bandwidth);
+  auto filter = std::make_shared<cv::Mat>(h, w, CV_32F);
+  for (int y = 0; y < h; ++y) {
+    const double vy = (y <= h / 2 ? y : y - h) / static_cast<double>(h);
+    float* row = filter->ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      const double ux = (x <= w / 2 ? x : x - w) / static_cast<double>(w);
+      row[x] = static_cast<float>(RadialFilter(std::sqrt(ux * ux + vy * vy), wavelength, bandwidth) * norm);
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= 8) cache.clear();  // a handful of image sizes per process at most
+  cache[key] = filter;
+  return filter;
+}
+
 float Bilinear(const cv::Mat& m, double x, double y) {
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
   const int xa = std::clamp(x0, 0, m.cols - 1), xb = std::clamp(x0 + 1, 0, m.cols - 1);
@@ -105,7 +135,7 @@ struct Candidate {
   float amplitude;
   float x, y;         // sub-pixel position
   int px, py;         // pixel it was found at
-  float orientation;  // rad, structure-tensor orientation at the pixel
+  float nx, ny;       // unit normal of the structure tensor at the pixel (sign arbitrary)
   bool i1d = false;
 };
 
@@ -124,12 +154,18 @@ double RefineOrientation(const std::vector<std::vector<Candidate>>& per_row,
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> pts;
   for (int y = y0; y <= y1; ++y) {
-    for (const Candidate& c : per_row[y]) {
+    // Candidates of a row are in increasing column order.
+    const std::vector<Candidate>& row = per_row[y];
+    const int x_lo = static_cast<int>(std::floor(centre.x() - radius)) - 1;
+    auto it = std::lower_bound(row.begin(), row.end(), x_lo,
+                               [](const Candidate& c, int x) { return c.px < x; });
+    for (; it != row.end() && it->px <= centre.x() + radius + 1; ++it) {
+      const Candidate& c = *it;
       const Eigen::Vector2d d = Eigen::Vector2d(c.x, c.y) - centre;
       if (d.squaredNorm() > radius * radius) continue;
       if (std::abs(d.dot(n)) > 1.0 + 0.15 * std::abs(d.dot(t))) continue;
-      const double co = std::cos(c.orientation - orientation);
-      if (std::abs(co) < std::cos(20 * kPi / 180)) continue;
+      // Same orientation within 20 degrees: |normal . n| >= cos 20.
+      if (std::abs(c.nx * n.x() + c.ny * n.y()) < 0.9397) continue;
       pts.push_back(d);
       mean += d;
     }
@@ -237,7 +273,7 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
 
   cv::Mat spectrum;
   cv::dft(padded, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  const float norm = static_cast<float>(1.0 / StepAmplitude(wavelength, bandwidth));
+  const std::shared_ptr<const cv::Mat> radial = RadialFilterImage(w, h, wavelength, bandwidth);
 
   // Spectra of (even + i odd_x) and of (i odd_y): even = G F, odd_j = i (u_j / |u|) G F.
   cv::Mat spec_a(h, w, CV_32FC2), spec_b(h, w, CV_32FC2);
@@ -250,13 +286,14 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
       cv::Vec2f* a = spec_a.ptr<cv::Vec2f>(y);
       cv::Vec2f* b = spec_b.ptr<cv::Vec2f>(y);
       const bool nyquist_row = (h % 2 == 0 && y == h / 2);
+      const float* gr = radial->ptr<float>(y);
       for (int x = 0; x < w; ++x) {
         const float r = std::sqrt(ux[x] * ux[x] + vy * vy);
         if (r == 0) {
           a[x] = b[x] = cv::Vec2f(0, 0);
           continue;
         }
-        const float g = static_cast<float>(RadialFilter(r, wavelength, bandwidth)) * norm;
+        const float g = gr[x];
         const bool nyquist_col = (w % 2 == 0 && x == w / 2);
         const float rx = nyquist_col ? 0.0f : ux[x] / r;
         const float ry = nyquist_row ? 0.0f : vy / r;
@@ -291,27 +328,37 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
   cv::GaussianBlur(ox2, jxx, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
   cv::GaussianBlur(oy2, jyy, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
   cv::GaussianBlur(oxy, jxy, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
-  m.orientation.create(grey.size(), CV_32F);
+  m.normal_x.create(grey.size(), CV_32F);
+  m.normal_y.create(grey.size(), CV_32F);
   m.coherence.create(grey.size(), CV_32F);
   for (int y = 0; y < grey.rows; ++y) {
     const float* pxx = jxx.ptr<float>(y);
     const float* pyy = jyy.ptr<float>(y);
     const float* pxy = jxy.ptr<float>(y);
-    float* po = m.orientation.ptr<float>(y);
+    float* pnx = m.normal_x.ptr<float>(y);
+    float* pny = m.normal_y.ptr<float>(y);
     float* pc = m.coherence.ptr<float>(y);
     for (int x = 0; x < grey.cols; ++x) {
       const float d = pxx[x] - pyy[x];
       const float s = pxx[x] + pyy[x];
       const float root = std::sqrt(d * d + 4 * pxy[x] * pxy[x]);
       pc[x] = s > 1e-12f ? root / s : 0.0f;
-      // Normal (gradient) direction, then the edge line at +90 degrees, wrapped into [0, pi).
-      float o = 0.5f * std::atan2(2 * pxy[x], d) + static_cast<float>(kPi / 2);
-      if (o >= static_cast<float>(kPi)) o -= static_cast<float>(kPi);
-      if (o < 0) o += static_cast<float>(kPi);
-      po[x] = o;
+      // Dominant eigenvector (the normal) at angle theta, with (cos 2theta, sin 2theta) =
+      // (d, 2 jxy) / root: half-angle formulas instead of atan2 and sincos per pixel.
+      const float c2 = root > 1e-20f ? d / root : 1.0f;
+      pnx[x] = std::sqrt(std::max(0.0f, 0.5f * (1 + c2)));
+      pny[x] = std::copysign(std::sqrt(std::max(0.0f, 0.5f * (1 - c2))), pxy[x]);
     }
   }
   return m;
+}
+
+double OrientationAt(const MonogenicSignal& m, int x, int y) {
+  // The edge line is perpendicular to the normal: angle of (-ny, nx), wrapped into [0, pi).
+  double o = std::atan2(m.normal_x.at<float>(y, x), -m.normal_y.at<float>(y, x));
+  if (o < 0) o += kPi;
+  if (o >= kPi) o -= kPi;
+  return o;
 }
 
 double PhaseAt(const MonogenicSignal& m, const Eigen::Vector2d& p, double orientation) {
@@ -365,11 +412,12 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
   cv::parallel_for_(cv::Range(border, bgr.rows - border), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
       const float* a = m.amplitude.ptr<float>(y);
-      const float* o = m.orientation.ptr<float>(y);
+      const float* gx = m.normal_x.ptr<float>(y);
+      const float* gy = m.normal_y.ptr<float>(y);
       for (int x = border; x < bgr.cols - border; ++x) {
         const float a0 = a[x];
         if (a0 < a_min) continue;
-        const double nx = -std::sin(o[x]), ny = std::cos(o[x]);
+        const double nx = gx[x], ny = gy[x];
         const float ap = Bilinear(m.amplitude, x + nx, y + ny);
         const float am = Bilinear(m.amplitude, x - nx, y - ny);
         if (!(a0 >= ap && a0 > am)) continue;
@@ -379,7 +427,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
         double t = denom < -1e-9 ? 0.5 * (lm - lp) / denom : 0.0;
         t = std::clamp(t, -0.5, 0.5);
         per_row[y].push_back(Candidate{a0, static_cast<float>(x + t * nx),
-                                       static_cast<float>(y + t * ny), x, y, o[x]});
+                                       static_cast<float>(y + t * ny), x, y, gx[x], gy[x]});
       }
     }
   });
@@ -425,7 +473,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
 
     EdgePrimitive2D p;
     p.position = Eigen::Vector2d(c.x, c.y);
-    p.orientation = m.orientation.at<float>(c.py, c.px);
+    p.orientation = OrientationAt(m, c.px, c.py);
     p.amplitude = c.amplitude;
     p.coherence = m.coherence.at<float>(c.py, c.px);
     p.kind = kind;

@@ -89,9 +89,13 @@ struct MonogenicSignal {
   cv::Mat odd_x;        // Riesz components of the band-passed image
   cv::Mat odd_y;
   cv::Mat amplitude;    // sqrt(even^2 + odd_x^2 + odd_y^2), step-contrast units
-  cv::Mat orientation;  // rad in [0, pi): edge-line direction from the smoothed structure tensor
+  cv::Mat normal_x;     // unit normal (across the edge) from the smoothed structure tensor
+  cv::Mat normal_y;     // of the Riesz components; its sign is arbitrary
   cv::Mat coherence;    // [0, 1]
 };
+
+// Edge-line orientation in [0, pi) at pixel (x, y), perpendicular to the tensor normal.
+double OrientationAt(const MonogenicSignal& m, int x, int y);
 
 // grey: CV_32FC1 in [0, 1]. wavelength and tensor_sigma in px of this image.
 MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double bandwidth,

@@ -207,6 +207,8 @@ TEST_F(EdgeScene, EveryVisibleTopEdgeCoveredByOneContour) {
       if (samples.size() < 10) continue;
       ++checked;
       const auto [contour, fraction] = BestCover(samples, 0.004);
+      std::printf("object %d top edge: contour %d covers %.0f%% of %zu visible samples\n", object,
+                  contour, fraction * 100, samples.size());
       EXPECT_GE(fraction, 0.7) << "object " << object << " top edge: best contour " << contour
                                << " covers " << fraction * 100 << "% of " << samples.size()
                                << " visible samples";
@@ -264,6 +266,8 @@ TEST_F(EdgeScene, OppositeTopEdgesOfABoxAreCoplanarAndCocoloured) {
     EXPECT_EQ(ContourObject(a, *frame_), 0);
     EXPECT_EQ(ContourObject(b, *frame_), 0);
     const ContourRelation r = EvaluatePair(a, b, frame_->rig, RelationOptions{});
+    std::printf("opposite top edges: coplanarity %.1f deg, facing colours Delta E %.1f\n",
+                r.coplanarity_angle * 180 / kPi, r.colour_distance);
     EXPECT_TRUE(r.coplanar) << "angle " << r.coplanarity_angle * 180 / kPi << " deg";
     EXPECT_TRUE(r.cocoloured) << "colour distance " << r.colour_distance;
     EXPECT_TRUE(HasPair(result_->contour_pairs, a.id.value, b.id.value)) << a << "\n" << b;
@@ -289,6 +293,8 @@ TEST_F(EdgeScene, TopEdgesOfDifferentObjectsAreNotPaired) {
       ASSERT_EQ(ContourObject(b, *frame_), 1);
       ++checked;
       const ContourRelation r = EvaluatePair(a, b, frame_->rig, RelationOptions{});
+      std::printf("box A / box B top edges: coplanarity %.1f deg, facing colours Delta E %.1f\n",
+                  r.coplanarity_angle * 180 / kPi, r.colour_distance);
       EXPECT_FALSE(!r.degenerate && r.coplanar && r.cocoloured) << a << "\n" << b;
       EXPECT_FALSE(HasPair(result_->contour_pairs, a.id.value, b.id.value));
     }
