@@ -16,13 +16,13 @@ if (!indexPath || !fs.existsSync(indexPath)) {
 }
 const problems = [];
 const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'ecvgrasp-chromium-'));
-const browser = await chromium.launch({
+// A fresh profile per run (playwright passes it as --user-data-dir).
+const context = await chromium.launchPersistentContext(userDataDir, {
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
   args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-quic',
-         '--no-first-run', '--disable-component-update', '--disable-sync',
-         `--user-data-dir=${userDataDir}`],
+         '--no-first-run', '--disable-component-update', '--disable-sync'],
 });
-const context = await browser.newContext();
 const page = await context.newPage();
 page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error on ${page.url()}: ${m.text()}`); });
 page.on('pageerror', (e) => problems.push(`page error on ${page.url()}: ${e.message}`));
@@ -78,7 +78,7 @@ for (const link of links) {
     if (!text.includes(expectLiteral)) problems.push(`${link}: literal scene name not shown`);
   }
 }
-await browser.close();
+await context.close();
 fs.rmSync(userDataDir, { recursive: true, force: true });
 if (problems.length > 0) {
   for (const p of problems) console.error(`FAIL ${p}`);
