@@ -113,7 +113,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files, const fs::path& out
   index.title = title;
   index.command = common.command_line;
   index.overrides = JoinOverrides(common.set);
-  index.seed = common.seed.value_or(scenes.front().seed);
+  index.seed = common.seed ? std::to_string(*common.seed) : "each scene's own (see its page)";
   std::set<std::string> taken = {"assets"};
   for (size_t i = 0; i < scenes.size(); ++i) {
     const Scene& scene = scenes[i];

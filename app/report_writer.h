@@ -48,7 +48,7 @@ struct IndexInput {
   std::string title;
   std::string command;  // the command line that produced the report
   std::string overrides;
-  int seed = 0;
+  std::string seed;  // the --seed given, or a note that each scene uses its own
   std::vector<std::string> count_columns;
   std::vector<IndexRow> rows;
 };
