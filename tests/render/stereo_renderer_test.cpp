@@ -289,6 +289,50 @@ TEST_F(BoxOnTable, PenumbraIsSmoothAtFourSamplesPerPixel) {
   EXPECT_LT(std::sqrt(sum2 / n), 0.09) << n << " penumbra pixels";
 }
 
+// Radiance is albedo * (ambient + sum of E * cos) with E = I / r^2 for a point light and
+// E = I for a directional one; a directional light's shadow falls along its direction.
+TEST(RenderShading, LambertWithAmbientPointAndDirectionalLights) {
+  Material grey;
+  grey.albedo = Eigen::Vector3f::Constant(0.4f);
+  grey.specular = 0;
+  Scene scene = MakeTableScene(MakeRig(320, 240, {0, -0.6, 0.5}, {0, 0, 0.03}), grey);
+  scene.lights.clear();
+  Light sun;
+  sun.type = Light::Type::kDirectional;
+  sun.direction = Eigen::Vector3d(-0.5, 0, -1).normalized();
+  sun.intensity = 0.5;
+  Light bulb;
+  bulb.position = {-0.3, -0.2, 0.7};
+  bulb.intensity = 0.3;
+  bulb.radius = 0;
+  scene.lights = {sun, bulb};
+  Material box = grey;
+  AddObject(scene, "cube", MakeBox({0.1, 0.1, 0.1}), box,
+            Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.05)));
+  const StereoFrame frame = RenderStereo(scene, NoNoise());
+  const cv::Mat grey_image = LinearGrey(frame.left);
+
+  auto expected_on_table = [&](const Eigen::Vector3d& p, bool sun_visible) {
+    double e = scene.ambient;
+    if (sun_visible) e += sun.intensity * (-sun.direction.z());
+    const Eigen::Vector3d to_bulb = bulb.position - p;
+    e += bulb.intensity * (to_bulb.z() / to_bulb.norm()) / to_bulb.squaredNorm();
+    return 0.4 * e;
+  };
+  auto measured = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d uv = scene.rig.camera.Project(InCam(scene, p));
+    return static_cast<double>(grey_image.at<float>(Pixel(uv)));
+  };
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.2, -0.15, 0), Eigen::Vector3d(-0.2, -0.15, 0),
+                                   Eigen::Vector3d(0.05, -0.3, 0)}) {
+    EXPECT_NEAR(measured(p), expected_on_table(p, true), 0.01) << p.transpose();
+  }
+  // The sun over the cube's top centre (0, 0, 0.1) meets the table at x = -0.05 and over its
+  // far top edge at x = -0.1; the bulb at (-0.3, -0.2, 0.7) still sees the point.
+  const Eigen::Vector3d in_sun_shadow(-0.075, 0, 0);
+  EXPECT_NEAR(measured(in_sun_shadow), expected_on_table(in_sun_shadow, false), 0.01);
+}
+
 // A textured plane parallel to the image plane at Z = 0.5 m: with fx = 300 px and B = 0.12 m
 // the disparity is exactly 72 px, so right(c - 72) must equal left(c).
 TEST(RenderStereoGeometry, FrontoParallelPlaneShiftsByTheDisparity) {
