@@ -4,7 +4,8 @@
 //
 //   build/bench/render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
-// The reported counters say what was rendered: samples per pixel, image size, threads.
+// The reported counters say what was rendered: samples per pixel, image size, lights. The CPU
+// column is the whole process's CPU time (both cores), the time column wall-clock.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

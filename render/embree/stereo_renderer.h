@@ -14,7 +14,8 @@ struct RenderOptions {
   bool shadows = true;        // shadow rays towards every light
   bool noise = true;          // apply the scene's sensor-noise model
   int threads = 0;            // 0 = all cores
-  double exposure = 1.0;      // linear gain from scene irradiance to sensor level (1 = white)
+  double exposure = 1.0;      // linear gain on the rendered radiance before the sensor curve
+                              // (a soft shoulder above 0.8, then sRGB), > 0
 
   template <class V>
   void Visit(V&& v) {
@@ -27,8 +28,12 @@ struct RenderOptions {
   void Check() const;  // throws InputError naming the field
 };
 
-// Renders left and right images (8-bit sRGB, BGR) and left-camera ground truth. Deterministic:
-// the same scene (including its seed) and options give identical pixels.
+// Renders left and right images (8-bit sRGB, BGR) and left-camera ground truth (depth, ids,
+// normals at pixel centres), and fills frame.rig from scene.rig plus table_plane_in_cam.
+// Deterministic: the same scene (including its seed) and options give identical pixels for
+// any thread count. Throws InputError for bad options ("--set", "render.<field>") or a scene
+// it cannot draw (no camera pose, mesh indices or attribute sizes out of range, a texture
+// that is not CV_32FC3), WorkError when Embree fails.
 StereoFrame RenderStereo(const Scene& scene, const RenderOptions& options);
 
 }  // namespace ecvgrasp
