@@ -24,6 +24,7 @@ void SurfaceOptions::Check() const {
     fail("max_normal_angle_deg", "must be in (0, 180] deg");
   }
   if (!(max_plane_distance_spacings > 0)) fail("max_plane_distance_spacings", "must be > 0");
+  if (!(max_step_spacings > 0)) fail("max_step_spacings", "must be > 0");
   if (!(corner_angle_deg > 0 && corner_angle_deg <= 180)) {
     fail("corner_angle_deg", "must be in (0, 180] deg");
   }
@@ -75,8 +76,13 @@ bool Compatible(const Surfling& a, const Surfling& b, const HexGrid& grid, const
   if (a.normal.dot(b.normal) < std::cos(o.max_normal_angle_deg * kDegToRad)) return false;
   const double tol_a = o.max_plane_distance_spacings * GridSpacingAt(grid, rig, a.centre.z());
   const double tol_b = o.max_plane_distance_spacings * GridSpacingAt(grid, rig, b.centre.z());
-  return std::abs(a.normal.dot(b.centre - a.centre)) <= tol_a &&
-         std::abs(b.normal.dot(a.centre - b.centre)) <= tol_b;
+  if (std::abs(a.normal.dot(b.centre - a.centre)) > tol_a ||
+      std::abs(b.normal.dot(a.centre - b.centre)) > tol_b) {
+    return false;
+  }
+  const Eigen::Vector3d mid = 0.5 * (a.centre + b.centre);
+  const double step = std::abs(a.normal.dot(mid - a.centre) - b.normal.dot(mid - b.centre));
+  return step <= o.max_step_spacings * GridSpacingAt(grid, rig, mid.z());
 }
 
 // Outward boundary direction of surfling s (in its plane) from the grid cells next to its

@@ -21,6 +21,11 @@ struct SurfaceOptions {
   // Each surfling's centre within this many grid spacings (3D, at its depth) of the other's
   // plane, both ways.
   double max_plane_distance_spacings = 1.0;
+  // Step between the two tangent planes where the surflings meet (at the midpoint of their
+  // centres), in grid spacings. A smooth curved surface has none (the planes cross there);
+  // two touching faces that are parallel but offset (boxes of different depths side by side)
+  // do.
+  double max_step_spacings = 0.25;
   double corner_angle_deg = 40.0;  // deg: boundary direction turn that marks a corner
 
   template <class V>
@@ -28,6 +33,8 @@ struct SurfaceOptions {
     v("max_normal_angle_deg", max_normal_angle_deg, "deg: max normal angle of linked surflings");
     v("max_plane_distance_spacings", max_plane_distance_spacings,
       "grid spacings: max point-to-plane distance of linked surflings");
+    v("max_step_spacings", max_step_spacings,
+      "grid spacings: max offset between linked surflings' planes where they meet");
     v("corner_angle_deg", corner_angle_deg, "deg: boundary turn that marks a corner");
   }
   void Check() const;  // throws InputError("--set", "surfaces.<field>", ...)

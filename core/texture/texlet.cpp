@@ -36,6 +36,7 @@ void TexletOptions::Check() const {
   if (!(inlier_tolerance > 0)) Fail("inlier_tolerance", "must be > 0 px");
   if (!InUnit(min_inlier_fraction)) Fail("min_inlier_fraction", "must be in [0, 1]");
   if (!(link_max_spacings > 0)) Fail("link_max_spacings", "must be > 0");
+  if (!(link_max_step_spacings > 0)) Fail("link_max_step_spacings", "must be > 0");
   if (!(link_max_angle_deg > 0 && link_max_angle_deg <= 180)) {
     Fail("link_max_angle_deg", "must be in (0, 180] deg");
   }
@@ -312,6 +313,9 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
       const double z = 0.5 * (t.position.z() + o.position.z());
       const double max_dist = options.link_max_spacings * GridSpacingAt(grid, rig, z);
       if ((t.position - o.position).norm() > max_dist) continue;
+      const Eigen::Vector3d mid = 0.5 * (t.position + o.position);
+      const double step = std::abs(t.normal.dot(mid - t.position) - o.normal.dot(mid - o.position));
+      if (step > options.link_max_step_spacings * GridSpacingAt(grid, rig, mid.z())) continue;
       if (options.link_use_orientation && t.normal.dot(o.normal) < cos_max) continue;
       t.neighbours.push_back(TexletId(j));
     }

@@ -29,6 +29,9 @@ struct TexletOptions {
   double link_max_spacings = 3.0;
   bool link_use_orientation = true;  // also require similar normals for a 3D link
   double link_max_angle_deg = 20.0;  // deg: normal difference allowed across a 3D link
+  // Offset between the two texlets' planes where they meet (the midpoint of the centres), in
+  // grid spacings: a curved surface has none, two parallel faces a few mm apart do.
+  double link_max_step_spacings = 0.25;
 
   template <class V>
   void Visit(V&& v) {
@@ -40,6 +43,8 @@ struct TexletOptions {
     v("link_max_spacings", link_max_spacings, "grid spacings: max 3D distance of a link");
     v("link_use_orientation", link_use_orientation, "links also need similar normals");
     v("link_max_angle_deg", link_max_angle_deg, "deg: max normal change across a link");
+    v("link_max_step_spacings", link_max_step_spacings,
+      "grid spacings: max offset of the two planes where a link meets");
   }
   void Check() const;  // throws InputError("--set", "texlets.<field>", ...)
 };

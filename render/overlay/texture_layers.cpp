@@ -189,7 +189,8 @@ ReportLayer SurfaceLayer(const StereoFrame& frame, const TextureBranchResult& r)
   layer.branch = "texture";
   layer.caption =
       "One colour per surface (grey hatch: the table). Surflings join a surface by position and "
-      "orientation only: surfaces.max_normal_angle_deg, max_plane_distance_spacings; table: "
+      "orientation only: surfaces.max_normal_angle_deg, max_plane_distance_spacings, "
+      "max_step_spacings; table: "
       "table.on_table_tolerance, use_calibration.";
   layer.image = SurfacePaint(frame, r, 0.85);
   layer.counts = {{"surfaces", static_cast<long>(r.surfaces.size())},

@@ -5,6 +5,9 @@
 #include <map>
 #include <memory>
 
+#include "core/scene/scene_loader.h"
+#include "tests/testing/test_paths.h"
+
 namespace ecvgrasp::testing {
 
 const TextureCase& GetTextureCase(const std::string& name) {
@@ -12,7 +15,10 @@ const TextureCase& GetTextureCase(const std::string& name) {
   auto it = cache.find(name);
   if (it != cache.end()) return *it->second;
   auto c = std::make_unique<TextureCase>();
-  c->scene = MakeTextureScene(name, kTestWidth, kTestHeight);
+  const std::string demo = "demo/";
+  c->scene = name.rfind(demo, 0) == 0
+                 ? LoadScene(ScenesDir() / "demo" / (name.substr(demo.size()) + ".json"))
+                 : MakeTextureScene(name, kTestWidth, kTestHeight);
   c->frame = RenderTextureScene(c->scene);
   c->result = RunTextureBranch(c->frame, TextureBranchOptions{});
   c->faces = LabelPlanarFaces(c->frame.gt);

@@ -23,7 +23,8 @@ struct TextureCase {
   std::vector<int> texlet_gt_id;
 };
 
-// Rendered and analysed on first use with default options; cached.
+// Rendered and analysed on first use with default options; cached. Names are those of
+// MakeTextureScene, or "demo/<scene>" for a scene of scenes/demo loaded with LoadScene.
 const TextureCase& GetTextureCase(const std::string& name);
 
 }  // namespace ecvgrasp::testing
