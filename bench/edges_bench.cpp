@@ -6,11 +6,12 @@
 //
 // BM_EdgesVsSgbm alternates the two in every iteration and reports both medians and their
 // ratio (target <= 1.0), in wall time and in process CPU time (all threads; the branch runs the
-// two images' primitives on two threads, so its CPU time exceeds its wall time). SGBM: the disparity range the same working volume implies
-// (matching.z_min .. z_max), blockSize 5, MODE_SGBM, grey images, P1/P2 = 8/32 * 25, with
-// OpenCV's default thread count (reported as cv_threads; MODE_SGBM itself runs on one thread).
-// branch_peak_mib is the resident-memory peak while the branch runs (the peak is reset through
-// /proc/self/clear_refs first), process_peak_mib that of the whole process (scene and render).
+// two images' primitives on two threads, so its CPU time exceeds its wall time). SGBM: the
+// disparity range the same working volume implies (matching.z_min .. z_max), blockSize 5,
+// MODE_SGBM, grey images, P1/P2 = 8/32 * 25, with OpenCV's default thread count (reported as
+// cv_threads; MODE_SGBM itself runs on one thread). branch_peak_mib is the resident-memory peak
+// while the branch runs (the peak is reset through /proc/self/clear_refs first), process_peak_mib
+// that of the whole process (scene and render).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -19,12 +20,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <string>
-#include <vector>
-
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
 
 #include "core/edges/edge_branch.h"
 #include "core/scene/scene_loader.h"
@@ -107,6 +107,34 @@ void BM_EdgeBranch(benchmark::State& state) {
   state.counters["branch_peak_mib"] = PeakRssMib();
 }
 BENCHMARK(BM_EdgeBranch)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Stages alone, single-threaded where they allow it: one image's primitives, matching.
+void BM_PrimitivesLeftImage(benchmark::State& state) {
+  const StereoFrame& frame = DemoFrame();
+  const PrimitiveOptions options;
+  size_t n = 0;
+  for (auto _ : state) {
+    const std::vector<EdgePrimitive2D> p = ExtractPrimitives(frame.left, options);
+    n = p.size();
+    benchmark::DoNotOptimize(p.data());
+  }
+  state.counters["primitives"] = static_cast<double>(n);
+}
+BENCHMARK(BM_PrimitivesLeftImage)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Matching(benchmark::State& state) {
+  const StereoFrame& frame = DemoFrame();
+  const std::vector<EdgePrimitive2D> left = ExtractPrimitives(frame.left, PrimitiveOptions{});
+  const std::vector<EdgePrimitive2D> right = ExtractPrimitives(frame.right, PrimitiveOptions{});
+  size_t n = 0;
+  for (auto _ : state) {
+    const std::vector<LineSegment3D> s = MatchPrimitives(left, right, frame.rig, MatchingOptions{});
+    n = s.size();
+    benchmark::DoNotOptimize(s.data());
+  }
+  state.counters["segments"] = static_cast<double>(n);
+}
+BENCHMARK(BM_Matching)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StereoSgbmAlone(benchmark::State& state) {
   const StereoFrame& frame = DemoFrame();

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "core/edges/contours.h"
 
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,9 +11,6 @@
 #include <numeric>
 #include <tuple>
 #include <unordered_map>
-
-#include <Eigen/Eigenvalues>
-#include <fmt/format.h>
 
 #include "core/common/errors.h"
 #include "core/geometry/colour.h"
@@ -46,7 +46,8 @@ class Grid {
     return (p / cell_).array().floor().cast<int>();
   }
   static long long Hash(const Eigen::Vector3i& k) {
-    return (static_cast<long long>(k.x()) * 73856093LL) ^ (static_cast<long long>(k.y()) * 19349663LL) ^
+    return (static_cast<long long>(k.x()) * 73856093LL) ^
+           (static_cast<long long>(k.y()) * 19349663LL) ^
            (static_cast<long long>(k.z()) * 83492791LL);
   }
   long long Key(const Eigen::Vector3d& p) const { return Hash(Cell(p)); }
@@ -78,7 +79,9 @@ void SimplifyRange(const std::vector<Eigen::Vector3d>& p, size_t a, size_t b, do
 
 }  // namespace
 
-std::ostream& operator<<(std::ostream& os, const ContourId& id) { return os << "contour " << id.value; }
+std::ostream& operator<<(std::ostream& os, const ContourId& id) {
+  return os << "contour " << id.value;
+}
 
 bool Contour::operator==(const Contour& o) const {
   return id == o.id && segments == o.segments && points == o.points && polyline == o.polyline &&
@@ -102,7 +105,8 @@ void ContourOptions::Check() const {
   if (!(max_link_distance > 0 && max_link_distance <= 20)) {
     fail("max_link_distance", "must be in (0, 20] segment lengths");
   }
-  if (!(max_link_angle > 0 && max_link_angle <= 90)) fail("max_link_angle", "must be in (0, 90] deg");
+  if (!(max_link_angle > 0 && max_link_angle <= 90))
+    fail("max_link_angle", "must be in (0, 90] deg");
   if (!(max_direction_change > 0 && max_direction_change <= 90)) {
     fail("max_direction_change", "must be in (0, 90] deg");
   }
@@ -245,8 +249,8 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
     // direction has its sides swapped.
     for (size_t m = 0; m < chain.size(); ++m) {
       const LineSegment3D& s = segments[chain[m]];
-      const Eigen::Vector3d local = m + 1 < chain.size() ? c.points[m + 1] - c.points[m]
-                                                         : c.points[m] - c.points[m - 1];
+      const Eigen::Vector3d local =
+          m + 1 < chain.size() ? c.points[m + 1] - c.points[m] : c.points[m] - c.points[m - 1];
       const bool along = s.direction.dot(local) >= 0;
       c.colour_left += along ? s.colour_left : s.colour_right;
       c.colour_right += along ? s.colour_right : s.colour_left;
@@ -256,7 +260,8 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
     c.colour_right /= static_cast<float>(k);
     c.colour_middle /= static_cast<float>(k);
     c.polyline = SimplifyPolyline(c.points, options.polyline_tolerance * mean_len);
-    for (size_t m = 1; m < c.polyline.size(); ++m) c.length += (c.polyline[m] - c.polyline[m - 1]).norm();
+    for (size_t m = 1; m < c.polyline.size(); ++m)
+      c.length += (c.polyline[m] - c.polyline[m - 1]).norm();
     out.push_back(std::move(c));
   }
   std::stable_sort(out.begin(), out.end(), [](const Contour& a, const Contour& b) {

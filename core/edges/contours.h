@@ -3,10 +3,9 @@
 // chained into ordered contours with a fitted 3D polyline (DESIGN section 5, "Contours").
 #pragma once
 
+#include <Eigen/Core>
 #include <ostream>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/edges/matching.h"
 
@@ -25,14 +24,14 @@ std::ostream& operator<<(std::ostream& os, const ContourId& id);
 // first -> last and n = (-t.y, t.x), the convention of EdgePrimitive2D.
 struct Contour {
   ContourId id;
-  std::vector<int> segments;             // indices into the segments, in chain order
-  std::vector<Eigen::Vector3d> points;   // m, the segments' positions in chain order
-  std::vector<Eigen::Vector3d> polyline; // m, Douglas-Peucker simplification of `points`
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();      // m, mean of the points
-  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit principal axis, first -> last
-  double length = 0;      // m, along the polyline
-  double confidence = 0;  // [0, 1], mean segment confidence
-  Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();    // linear RGB, mean per side
+  std::vector<int> segments;              // indices into the segments, in chain order
+  std::vector<Eigen::Vector3d> points;    // m, the segments' positions in chain order
+  std::vector<Eigen::Vector3d> polyline;  // m, Douglas-Peucker simplification of `points`
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();       // m, mean of the points
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();   // unit principal axis, first -> last
+  double length = 0;                                      // m, along the polyline
+  double confidence = 0;                                  // [0, 1], mean segment confidence
+  Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();  // linear RGB, mean per side
   Eigen::Vector3f colour_middle = Eigen::Vector3f::Zero();
   Eigen::Vector3f colour_right = Eigen::Vector3f::Zero();
 
@@ -44,8 +43,8 @@ struct ContourOptions {
   // Distances are in units of the segments' own length (the fixed 2D primitive length
   // back-projected at their depth), so they scale with depth and image size. Angles are
   // measured in the left image, where orientations are accurate.
-  double max_link_distance = 4.5;   // segment lengths: farthest neighbour to link (3D distance)
-  double max_link_angle = 20.0;     // deg: between each 2D tangent and the connecting vector
+  double max_link_distance = 4.5;      // segment lengths: farthest neighbour to link (3D distance)
+  double max_link_angle = 20.0;        // deg: between each 2D tangent and the connecting vector
   double max_direction_change = 30.0;  // deg: between the two 2D tangents
   double max_colour_distance = 25.0;   // Delta E: on the better-matching side
   int min_segments = 4;                // shorter chains are not contours

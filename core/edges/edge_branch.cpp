@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "core/edges/edge_branch.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "core/common/errors.h"
 
@@ -45,7 +45,9 @@ void EdgeBranchOptions::Check() const {
   relations.Check();
 }
 
-std::vector<std::string> EdgeStageNames() { return {"primitives", "matching", "contours", "relations"}; }
+std::vector<std::string> EdgeStageNames() {
+  return {"primitives", "matching", "contours", "relations"};
+}
 
 void ApplyEdgeOverrides(std::vector<OptionOverride>& overrides, EdgeBranchOptions& options) {
   ApplyOverrides("primitives", overrides, options.primitives);
@@ -67,16 +69,16 @@ EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions
   if (frame.left.empty()) throw InputError("--left", "", "empty image");
   if (frame.right.empty()) throw InputError("--right", "", "empty image");
   if (frame.left.size() != frame.right.size()) {
-    throw InputError("--right", "",
-                     fmt::format("image size {}x{} differs from the left image's {}x{}",
-                                 frame.right.cols, frame.right.rows, frame.left.cols,
-                                 frame.left.rows));
+    throw InputError(
+        "--right", "",
+        fmt::format("image size {}x{} differs from the left image's {}x{}", frame.right.cols,
+                    frame.right.rows, frame.left.cols, frame.left.rows));
   }
   if (frame.left.cols != frame.rig.camera.width || frame.left.rows != frame.rig.camera.height) {
-    throw InputError("--left", "",
-                     fmt::format("image size {}x{} differs from the calibration's {}x{}",
-                                 frame.left.cols, frame.left.rows, frame.rig.camera.width,
-                                 frame.rig.camera.height));
+    throw InputError(
+        "--left", "",
+        fmt::format("image size {}x{} differs from the calibration's {}x{}", frame.left.cols,
+                    frame.left.rows, frame.rig.camera.width, frame.rig.camera.height));
   }
   EdgeBranchResult r;
   auto t0 = std::chrono::steady_clock::now();

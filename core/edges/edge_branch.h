@@ -3,10 +3,9 @@
 // stereo matching into 3D line segments, contours and coplanar co-coloured contour pairs.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/common/options.h"
 #include "core/edges/contours.h"

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "core/edges/matching.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "core/common/errors.h"
 #include "core/geometry/colour.h"
@@ -20,6 +20,7 @@ constexpr double kDeg = kPi / 180.0;
 struct Feature {
   const EdgePrimitive2D* p = nullptr;
   int index = -1;
+  double sin_o = 0, cos_o = 1;  // of the orientation, once
   Eigen::Vector3f lab_left, lab_middle, lab_right;
 };
 
@@ -28,11 +29,13 @@ std::vector<Feature> Features(const std::vector<EdgePrimitive2D>& primitives) {
   for (size_t i = 0; i < primitives.size(); ++i) {
     const EdgePrimitive2D& p = primitives[i];
     if (p.kind != IntrinsicDimension::kI1D) continue;
-    out.push_back(Feature{&p, static_cast<int>(i), LinearRgbToLab(p.colour_left),
-                          LinearRgbToLab(p.colour_middle), LinearRgbToLab(p.colour_right)});
+    out.push_back(Feature{&p, static_cast<int>(i), std::sin(p.orientation), std::cos(p.orientation),
+                          LinearRgbToLab(p.colour_left), LinearRgbToLab(p.colour_middle),
+                          LinearRgbToLab(p.colour_right)});
   }
-  std::sort(out.begin(), out.end(),
-            [](const Feature& a, const Feature& b) { return a.p->position.y() < b.p->position.y(); });
+  std::sort(out.begin(), out.end(), [](const Feature& a, const Feature& b) {
+    return a.p->position.y() < b.p->position.y();
+  });
   return out;
 }
 
@@ -43,9 +46,9 @@ double AngleDifference(double a, double b) {
 
 // x where the line of primitive q crosses row y; false when q is (nearly) horizontal or its
 // segment does not reach the row within the tolerance.
-bool CrossRow(const EdgePrimitive2D& q, double y, double row_tolerance, double min_sin,
-              double* x) {
-  const double s = std::sin(q.orientation), c = std::cos(q.orientation);
+bool CrossRow(const Feature& f, double y, double row_tolerance, double min_sin, double* x) {
+  const EdgePrimitive2D& q = *f.p;
+  const double s = f.sin_o, c = f.cos_o;
   if (std::abs(s) < min_sin) return false;
   const double half_extent = 0.5 * q.length * std::abs(s);
   if (std::abs(y - q.position.y()) > half_extent + row_tolerance) return false;
@@ -111,10 +114,17 @@ Best FindBest(const Feature& f, bool f_is_left, const std::vector<Feature>& othe
     double cost, disparity, x;
     bool flipped;
   };
-  std::vector<Cand> cands;
+  thread_local std::vector<Cand> cands;
+  cands.clear();
+  // The row crossing lies within half a segment plus the row tolerance (stretched by at most
+  // 1 / min_sin) of a candidate's position: a cheap first filter on the disparity range.
+  const double slack = max_half_extent + o.row_tolerance / min_sin;
   for (auto it = lo; it != others.end() && it->p->position.y() <= y + max_half_extent; ++it) {
+    const double d_approx = f_is_left ? f.p->position.x() - it->p->position.x()
+                                      : it->p->position.x() - f.p->position.x();
+    if (d_approx < d_min - slack || d_approx > d_max + slack) continue;
     double x = 0;
-    if (!CrossRow(*it->p, y, o.row_tolerance, min_sin, &x)) continue;
+    if (!CrossRow(*it, y, o.row_tolerance, min_sin, &x)) continue;
     const double d = f_is_left ? f.p->position.x() - x : x - f.p->position.x();
     if (d < d_min || d > d_max) continue;
     const Score s = f_is_left ? Compare(f, *it, o) : Compare(*it, f, o);
@@ -122,8 +132,8 @@ Best FindBest(const Feature& f, bool f_is_left, const std::vector<Feature>& othe
     // Prefer the candidate whose own position is nearest the row: the intersection with the
     // row extrapolates its orientation error less.
     const double row_offset = std::abs(it->p->position.y() - y) / max_half_extent;
-    cands.push_back(Cand{static_cast<int>(it - others.begin()), s.cost + 0.5 * row_offset, d, x,
-                         s.flipped});
+    cands.push_back(
+        Cand{static_cast<int>(it - others.begin()), s.cost + 0.5 * row_offset, d, x, s.flipped});
   }
   for (const Cand& c : cands) {
     if (c.cost < best.cost) {
@@ -153,10 +163,10 @@ double OrientationDifference(double a, double b) {
 bool LineSegment3D::operator==(const LineSegment3D& o) const {
   return position == o.position && direction == o.direction &&
          direction_stereo == o.direction_stereo && position_left == o.position_left &&
-         orientation_left == o.orientation_left && length == o.length &&
-         disparity == o.disparity && confidence == o.confidence && left_index == o.left_index &&
-         right_index == o.right_index && colour_left == o.colour_left &&
-         colour_middle == o.colour_middle && colour_right == o.colour_right && phase == o.phase;
+         orientation_left == o.orientation_left && length == o.length && disparity == o.disparity &&
+         confidence == o.confidence && left_index == o.left_index && right_index == o.right_index &&
+         colour_left == o.colour_left && colour_middle == o.colour_middle &&
+         colour_right == o.colour_right && phase == o.phase;
 }
 
 std::ostream& operator<<(std::ostream& os, const LineSegment3D& s) {
@@ -234,10 +244,11 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
     Eigen::Vector2d tr = q.Tangent();
     if (fwd.flipped) tr = -tr;
     const Eigen::Vector2d ql(fwd.x_other, p.position.y());
-    const Eigen::Vector3d nl = cam.RayZ1(p.position.x() - tl.x(), p.position.y() - tl.y())
-                                   .cross(cam.RayZ1(p.position.x() + tl.x(), p.position.y() + tl.y()));
-    const Eigen::Vector3d nr =
-        cam.RayZ1(ql.x() - tr.x(), ql.y() - tr.y()).cross(cam.RayZ1(ql.x() + tr.x(), ql.y() + tr.y()));
+    const Eigen::Vector3d nl =
+        cam.RayZ1(p.position.x() - tl.x(), p.position.y() - tl.y())
+            .cross(cam.RayZ1(p.position.x() + tl.x(), p.position.y() + tl.y()));
+    const Eigen::Vector3d nr = cam.RayZ1(ql.x() - tr.x(), ql.y() - tr.y())
+                                   .cross(cam.RayZ1(ql.x() + tr.x(), ql.y() + tr.y()));
     Eigen::Vector3d dir = nl.cross(nr);
     if (dir.norm() < 1e-12) continue;
     dir.normalize();

@@ -3,10 +3,9 @@
 // (DESIGN section 5, "Stereo matching and 3D line segments").
 #pragma once
 
+#include <Eigen/Core>
 #include <ostream>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/edges/primitives.h"
 #include "core/geometry/camera.h"
@@ -15,7 +14,7 @@ namespace ecvgrasp {
 
 // A matched pair of primitives, reconstructed in the left camera frame (metres).
 struct LineSegment3D {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();   // m, left camera frame
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();    // m, left camera frame
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit; projects onto the left
                                                          // primitive's tangent (same sense)
   // The direction from the two back-projected planes alone. `direction` starts equal to it and
@@ -25,11 +24,11 @@ struct LineSegment3D {
   Eigen::Vector3d direction_stereo = Eigen::Vector3d::UnitX();
   Eigen::Vector2d position_left = Eigen::Vector2d::Zero();  // px, the left primitive's position
   double orientation_left = 0;  // rad in [0, pi), the left primitive's orientation
-  double length = 0;     // m, the 2D segment length back-projected at the segment's depth
-  double disparity = 0;  // px, u_left - u_right at the left primitive's row
-  double confidence = 0;  // [0, 1]
-  int left_index = -1;    // index into the left primitives
-  int right_index = -1;   // index into the right primitives
+  double length = 0;            // m, the 2D segment length back-projected at the segment's depth
+  double disparity = 0;         // px, u_left - u_right at the left primitive's row
+  double confidence = 0;        // [0, 1]
+  int left_index = -1;          // index into the left primitives
+  int right_index = -1;         // index into the right primitives
   Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();    // linear RGB, left primitive's sides
   Eigen::Vector3f colour_middle = Eigen::Vector3f::Zero();  // (mean of both images' samples)
   Eigen::Vector3f colour_right = Eigen::Vector3f::Zero();
@@ -40,17 +39,17 @@ struct LineSegment3D {
 std::ostream& operator<<(std::ostream& os, const LineSegment3D& s);
 
 struct MatchingOptions {
-  double z_min = 0.3;  // m: nearest depth of the working volume (largest disparity)
-  double z_max = 1.5;  // m: farthest depth (smallest disparity)
+  double z_min = 0.3;          // m: nearest depth of the working volume (largest disparity)
+  double z_max = 1.5;          // m: farthest depth (smallest disparity)
   double row_tolerance = 1.0;  // px: a right primitive's segment must cross the left row +- this
-  double min_epipolar_angle = 12.0;  // deg: primitives closer to horizontal are not matched
+  double min_epipolar_angle = 12.0;          // deg: primitives closer to horizontal are not matched
   double max_orientation_difference = 25.0;  // deg: hard gate between left and right
   double max_phase_difference = 1.2;         // rad: hard gate
   double max_colour_distance = 30.0;         // CIELAB Delta E: gate on the better-matching side
-  double orientation_weight = 1.0;  // cost per 10 deg of orientation difference
-  double phase_weight = 1.0;        // cost per 0.5 rad of phase difference
-  double colour_weight = 1.0;       // cost per 10 Delta E
-  double ratio = 0.8;               // uniqueness: best cost < ratio * second best
+  double orientation_weight = 1.0;           // cost per 10 deg of orientation difference
+  double phase_weight = 1.0;                 // cost per 0.5 rad of phase difference
+  double colour_weight = 1.0;                // cost per 10 Delta E
+  double ratio = 0.8;                        // uniqueness: best cost < ratio * second best
   double distinct_disparity = 3.0;  // px: candidates closer than this in disparity are the same
                                     // edge (two samples of one line), not competitors
   double lr_tolerance = 1.0;        // px: left-right consistency of the disparity

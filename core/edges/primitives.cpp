@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "core/edges/primitives.h"
 
+#include <fmt/format.h>
+#include <opencv2/core/hal/interface.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <tuple>
-
-#include <fmt/format.h>
-#include <opencv2/core/hal/interface.h>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "core/geometry/colour.h"
 
@@ -70,9 +71,11 @@ double StepAmplitude(double wavelength, double bandwidth) {
   return a;
 }
 
-// The radial filter sampled on a w x h DFT grid and normalised to step-contrast units; both
-// images of a pair (and every frame of a size) share it.
-std::shared_ptr<const cv::Mat> RadialFilterImage(int w, int h, double wavelength, double bandwidth) {
+// The band-pass and its two Riesz parts sampled on a w x h DFT grid, normalised to
+// step-contrast units: channels (g, g * u / |u|, g * v / |u|), with the odd parts zero on the
+// Nyquist row and column (a real signal cannot carry them there). Both images of a pair (and
+// every frame of a size) share it.
+std::shared_ptr<const cv::Mat> FilterBank(int w, int h, double wavelength, double bandwidth) {
   static std::mutex mutex;
   static std::map<std::tuple<int, int, double, double>, std::shared_ptr<const cv::Mat>> cache;
   const auto key = std::make_tuple(w, h, wavelength, bandwidth);
@@ -82,13 +85,22 @@ std::shared_ptr<const cv::Mat> RadialFilterImage(int w, int h, double wavelength
     if (it != cache.end()) return it->second;
   }
   const double norm = 1.0 / StepAmplitude(wavelength, bandwidth);
-  auto filter = std::make_shared<cv::Mat>(h, w, CV_32F);
+  auto filter = std::make_shared<cv::Mat>(h, w, CV_32FC3);
   for (int y = 0; y < h; ++y) {
     const double vy = (y <= h / 2 ? y : y - h) / static_cast<double>(h);
-    float* row = filter->ptr<float>(y);
+    const bool nyquist_row = (h % 2 == 0 && y == h / 2);
+    cv::Vec3f* row = filter->ptr<cv::Vec3f>(y);
     for (int x = 0; x < w; ++x) {
       const double ux = (x <= w / 2 ? x : x - w) / static_cast<double>(w);
-      row[x] = static_cast<float>(RadialFilter(std::sqrt(ux * ux + vy * vy), wavelength, bandwidth) * norm);
+      const double r = std::sqrt(ux * ux + vy * vy);
+      if (r == 0) {
+        row[x] = cv::Vec3f(0, 0, 0);
+        continue;
+      }
+      const bool nyquist_col = (w % 2 == 0 && x == w / 2);
+      const double g = RadialFilter(r, wavelength, bandwidth) * norm;
+      row[x] = cv::Vec3f(static_cast<float>(g), nyquist_col ? 0.0f : static_cast<float>(g * ux / r),
+                         nyquist_row ? 0.0f : static_cast<float>(g * vy / r));
     }
   }
   std::lock_guard<std::mutex> lock(mutex);
@@ -133,9 +145,9 @@ Eigen::Vector3f SampleColour(const cv::Mat& rgb, const Eigen::Vector2d& centre,
 
 struct Candidate {
   float amplitude;
-  float x, y;         // sub-pixel position
-  int px, py;         // pixel it was found at
-  float nx, ny;       // unit normal of the structure tensor at the pixel (sign arbitrary)
+  float x, y;    // sub-pixel position
+  int px, py;    // pixel it was found at
+  float nx, ny;  // unit normal of the structure tensor at the pixel (sign arbitrary)
   bool i1d = false;
 };
 
@@ -144,36 +156,39 @@ struct Candidate {
 // line and share its orientation. Averaging the positions of ~2 * radius points along the edge
 // is several times more accurate under noise than the local structure tensor, and the 3D
 // direction from two back-projected planes amplifies 2D orientation errors.
-double RefineOrientation(const std::vector<std::vector<Candidate>>& per_row,
+double RefineOrientation(const std::vector<std::vector<Candidate>>& per_row, const cv::Mat& index,
                          const Eigen::Vector2d& centre, double orientation, double radius) {
   const Eigen::Vector2d t(std::cos(orientation), std::sin(orientation));
   const Eigen::Vector2d n(-t.y(), t.x());
   const int y0 = std::max(0, static_cast<int>(std::floor(centre.y() - radius)));
-  const int y1 = std::min(static_cast<int>(per_row.size()) - 1,
-                          static_cast<int>(std::ceil(centre.y() + radius)));
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  std::vector<Eigen::Vector2d> pts;
+  const int y1 = std::min(index.rows - 1, static_cast<int>(std::ceil(centre.y() + radius)));
+  const int x0 = std::max(0, static_cast<int>(std::floor(centre.x() - radius)));
+  const int x1 = std::min(index.cols - 1, static_cast<int>(std::ceil(centre.x() + radius)));
+  // First and second moments of the accepted points (relative to the centre).
+  double count = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
   for (int y = y0; y <= y1; ++y) {
-    // Candidates of a row are in increasing column order.
-    const std::vector<Candidate>& row = per_row[y];
-    const int x_lo = static_cast<int>(std::floor(centre.x() - radius)) - 1;
-    auto it = std::lower_bound(row.begin(), row.end(), x_lo,
-                               [](const Candidate& c, int x) { return c.px < x; });
-    for (; it != row.end() && it->px <= centre.x() + radius + 1; ++it) {
-      const Candidate& c = *it;
+    const int* idx = index.ptr<int>(y);
+    for (int x = x0; x <= x1; ++x) {
+      if (idx[x] == 0) continue;
+      const Candidate& c = per_row[y][idx[x] - 1];
       const Eigen::Vector2d d = Eigen::Vector2d(c.x, c.y) - centre;
       if (d.squaredNorm() > radius * radius) continue;
       if (std::abs(d.dot(n)) > 1.0 + 0.15 * std::abs(d.dot(t))) continue;
       // Same orientation within 20 degrees: |normal . n| >= cos 20.
       if (std::abs(c.nx * n.x() + c.ny * n.y()) < 0.9397) continue;
-      pts.push_back(d);
-      mean += d;
+      count += 1;
+      sx += d.x();
+      sy += d.y();
+      sxx += d.x() * d.x();
+      sxy += d.x() * d.y();
+      syy += d.y() * d.y();
     }
   }
-  if (pts.size() < 5) return orientation;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const Eigen::Vector2d& d : pts) cov += (d - mean) * (d - mean).transpose();
+  if (count < 5) return orientation;
+  Eigen::Matrix2d cov;
+  cov(0, 0) = sxx - sx * sx / count;
+  cov(0, 1) = cov(1, 0) = sxy - sx * sy / count;
+  cov(1, 1) = syy - sy * sy / count;
   // Major axis of a 2x2 covariance: half the angle of (cxx - cyy, 2 cxy).
   double o = 0.5 * std::atan2(2 * cov(0, 1), cov(0, 0) - cov(1, 1));
   // Only accept a fit that is actually elongated along the edge.
@@ -236,7 +251,8 @@ void PrimitiveOptions::Check() const {
   if (!(length > 0 && length <= 100)) fail("length", "must be in (0, 100] px");
   if (!(colour_offset > 0 && colour_offset <= 30)) fail("colour_offset", "must be in (0, 30] px");
   if (!(border >= 0 && border <= 200)) fail("border", "must be in [0, 200] px");
-  if (!(line_fit_radius > 0 && line_fit_radius <= 50)) fail("line_fit_radius", "must be in (0, 50] px");
+  if (!(line_fit_radius > 0 && line_fit_radius <= 50))
+    fail("line_fit_radius", "must be in (0, 50] px");
   if (!(full_confidence_amplitude > 0)) fail("full_confidence_amplitude", "must be > 0");
 }
 
@@ -253,7 +269,8 @@ cv::Mat LinearRgbFromBgr(const cv::Mat& bgr) {
   for (int r = 0; r < bgr.rows; ++r) {
     const cv::Vec3b* in = bgr.ptr<cv::Vec3b>(r);
     cv::Vec3f* o = out.ptr<cv::Vec3f>(r);
-    for (int c = 0; c < bgr.cols; ++c) o[c] = cv::Vec3f(lut[in[c][2]], lut[in[c][1]], lut[in[c][0]]);
+    for (int c = 0; c < bgr.cols; ++c)
+      o[c] = cv::Vec3f(lut[in[c][2]], lut[in[c][1]], lut[in[c][0]]);
   }
   return out;
 }
@@ -273,55 +290,56 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
 
   cv::Mat spectrum;
   cv::dft(padded, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  const std::shared_ptr<const cv::Mat> radial = RadialFilterImage(w, h, wavelength, bandwidth);
+  const std::shared_ptr<const cv::Mat> bank = FilterBank(w, h, wavelength, bandwidth);
 
-  // Spectra of (even + i odd_x) and of (i odd_y): even = G F, odd_j = i (u_j / |u|) G F.
+  // Spectra of (even + i odd_x) and of odd_y: even = G F, odd_j = i (u_j / |u|) G F, so
+  // even + i odd_x has spectrum G F - (u / |u|) G F, and odd_y (a real signal) i (v / |u|) G F.
   cv::Mat spec_a(h, w, CV_32FC2), spec_b(h, w, CV_32FC2);
-  std::vector<float> ux(w);
-  for (int x = 0; x < w; ++x) ux[x] = static_cast<float>((x <= w / 2 ? x : x - w) / double(w));
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
-      const float vy = static_cast<float>((y <= h / 2 ? y : y - h) / double(h));
       const cv::Vec2f* f = spectrum.ptr<cv::Vec2f>(y);
+      const cv::Vec3f* g = bank->ptr<cv::Vec3f>(y);
       cv::Vec2f* a = spec_a.ptr<cv::Vec2f>(y);
       cv::Vec2f* b = spec_b.ptr<cv::Vec2f>(y);
-      const bool nyquist_row = (h % 2 == 0 && y == h / 2);
-      const float* gr = radial->ptr<float>(y);
       for (int x = 0; x < w; ++x) {
-        const float r = std::sqrt(ux[x] * ux[x] + vy * vy);
-        if (r == 0) {
-          a[x] = b[x] = cv::Vec2f(0, 0);
-          continue;
-        }
-        const float g = gr[x];
-        const bool nyquist_col = (w % 2 == 0 && x == w / 2);
-        const float rx = nyquist_col ? 0.0f : ux[x] / r;
-        const float ry = nyquist_row ? 0.0f : vy / r;
-        const cv::Vec2f gf = f[x] * g;
-        // even + i * (i rx gf) = gf * (1 - rx);  i * (i ry gf) = -ry * gf
-        a[x] = gf * (1.0f - rx);
-        b[x] = gf * (-ry);
+        a[x] = f[x] * (g[x][0] - g[x][1]);
+        b[x] = cv::Vec2f(-f[x][1], f[x][0]) * g[x][2];
       }
     }
   });
   cv::Mat out_a, out_b;
   cv::idft(spec_a, out_a, cv::DFT_SCALE);
-  cv::idft(spec_b, out_b, cv::DFT_SCALE);
-  const cv::Rect roi(pad, pad, grey.cols, grey.rows);
-  cv::Mat planes_a[2], planes_b[2];
-  cv::split(out_a(roi), planes_a);
-  cv::split(out_b(roi), planes_b);
+  cv::idft(spec_b, out_b, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);  // conjugate-symmetric input
 
+  // One pass: the three components, the amplitude and the tensor products.
   MonogenicSignal m;
-  m.even = planes_a[0].clone();
-  m.odd_x = planes_a[1].clone();
-  m.odd_y = planes_b[1].clone();
-  cv::Mat e2, ox2, oy2, oxy;
-  cv::multiply(m.even, m.even, e2);
-  cv::multiply(m.odd_x, m.odd_x, ox2);
-  cv::multiply(m.odd_y, m.odd_y, oy2);
-  cv::multiply(m.odd_x, m.odd_y, oxy);
-  cv::sqrt(e2 + ox2 + oy2, m.amplitude);
+  m.even.create(grey.size(), CV_32F);
+  m.odd_x.create(grey.size(), CV_32F);
+  m.odd_y.create(grey.size(), CV_32F);
+  m.amplitude.create(grey.size(), CV_32F);
+  cv::Mat ox2(grey.size(), CV_32F), oy2(grey.size(), CV_32F), oxy(grey.size(), CV_32F);
+  cv::parallel_for_(cv::Range(0, grey.rows), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const cv::Vec2f* a = out_a.ptr<cv::Vec2f>(y + pad) + pad;
+      const float* b = out_b.ptr<float>(y + pad) + pad;
+      float* e = m.even.ptr<float>(y);
+      float* ox = m.odd_x.ptr<float>(y);
+      float* oy = m.odd_y.ptr<float>(y);
+      float* amp = m.amplitude.ptr<float>(y);
+      float* pxx = ox2.ptr<float>(y);
+      float* pyy = oy2.ptr<float>(y);
+      float* pxy = oxy.ptr<float>(y);
+      for (int x = 0; x < grey.cols; ++x) {
+        e[x] = a[x][0];
+        ox[x] = a[x][1];
+        oy[x] = b[x];
+        pxx[x] = ox[x] * ox[x];
+        pyy[x] = oy[x] * oy[x];
+        pxy[x] = ox[x] * oy[x];
+        amp[x] = std::sqrt(e[x] * e[x] + pxx[x] + pyy[x]);
+      }
+    }
+  });
 
   const cv::Size ksize(0, 0);
   cv::Mat jxx, jyy, jxy;
@@ -387,7 +405,8 @@ cv::Mat ClassifyIntrinsicDimension(const MonogenicSignal& m, double i0d_amplitud
   return out;
 }
 
-std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const PrimitiveOptions& options) {
+std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
+                                               const PrimitiveOptions& options) {
   if (bgr.empty()) throw InputError("image", "", "empty image");
   if (bgr.type() != CV_8UC3) throw InputError("image", "", "expected an 8-bit 3-channel image");
   options.Check();
@@ -405,6 +424,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
   const MonogenicSignal m = ComputeMonogenic(GreyFromBgr(bgr), wavelength, options.bandwidth,
                                              std::max(0.5, options.tensor_sigma * scale));
   const float a_min = static_cast<float>(options.i0d_amplitude);
+  const float i1d_coherence = static_cast<float>(options.i1d_coherence);
 
   // Amplitude maxima across the edge (non-maximum suppression along the normal), with a
   // parabola through the log-amplitudes for the sub-pixel offset along the normal.
@@ -414,6 +434,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
       const float* a = m.amplitude.ptr<float>(y);
       const float* gx = m.normal_x.ptr<float>(y);
       const float* gy = m.normal_y.ptr<float>(y);
+      const float* coh = m.coherence.ptr<float>(y);
       for (int x = border; x < bgr.cols - border; ++x) {
         const float a0 = a[x];
         if (a0 < a_min) continue;
@@ -427,49 +448,59 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
         double t = denom < -1e-9 ? 0.5 * (lm - lp) / denom : 0.0;
         t = std::clamp(t, -0.5, 0.5);
         per_row[y].push_back(Candidate{a0, static_cast<float>(x + t * nx),
-                                       static_cast<float>(y + t * ny), x, y, gx[x], gy[x]});
+                                       static_cast<float>(y + t * ny), x, y, gx[x], gy[x],
+                                       coh[x] >= i1d_coherence});
       }
     }
   });
+  // Pixel -> 1 + index of its candidate in per_row (0: none), for the line fits.
+  cv::Mat cand_index(bgr.size(), CV_32S, cv::Scalar(0));
+  size_t total = 0;
+  for (int y = 0; y < bgr.rows; ++y) {
+    int* idx = cand_index.ptr<int>(y);
+    for (size_t k = 0; k < per_row[y].size(); ++k) idx[per_row[y][k].px] = static_cast<int>(k) + 1;
+    total += per_row[y].size();
+  }
   std::vector<Candidate> candidates;
+  candidates.reserve(total);
   for (auto& row : per_row) candidates.insert(candidates.end(), row.begin(), row.end());
   // i1D points first, each group by decreasing amplitude: an i2D point (a corner, or an edge
   // point whose coherence noise pulled below the threshold) never blocks the edge-like
   // sampling next to it, which is what stereo matching and contours use.
-  for (Candidate& c : candidates) {
-    c.i1d = m.coherence.at<float>(c.py, c.px) >= options.i1d_coherence;
-  }
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.i1d != b.i1d) return a.i1d;
-    return a.amplitude > b.amplitude;
-  });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) {
+                     if (a.i1d != b.i1d) return a.i1d;
+                     return a.amplitude > b.amplitude;
+                   });
 
-  // Greedy by amplitude with a grid of spacing-sized cells: a sparse, roughly even sampling.
-  const int gw = static_cast<int>(std::ceil(bgr.cols / spacing)) + 1;
-  const int gh = static_cast<int>(std::ceil(bgr.rows / spacing)) + 1;
-  std::vector<std::vector<Eigen::Vector2f>> grid(static_cast<size_t>(gw) * gh);
+  // Greedy by amplitude on a flat grid of cells spacing / sqrt(2) wide: a cell holds at most
+  // one accepted primitive, and every one closer than `spacing` lies within two cells.
+  const double cell = spacing / std::sqrt(2.0);
+  const int gw = static_cast<int>(std::ceil(bgr.cols / cell)) + 1;
+  const int gh = static_cast<int>(std::ceil(bgr.rows / cell)) + 1;
+  const float kEmpty = std::numeric_limits<float>::quiet_NaN();
+  std::vector<Eigen::Vector2f> grid(static_cast<size_t>(gw) * gh, Eigen::Vector2f(kEmpty, kEmpty));
   const float spacing2 = static_cast<float>(spacing * spacing);
   const cv::Mat rgb = LinearRgbFromBgr(bgr);
   std::vector<EdgePrimitive2D> out;
   for (const Candidate& c : candidates) {
     const IntrinsicDimension kind = c.i1d ? IntrinsicDimension::kI1D : IntrinsicDimension::kI2D;
     if (kind == IntrinsicDimension::kI2D && !options.keep_i2d) continue;
-    const int gx = static_cast<int>(c.x / spacing), gy = static_cast<int>(c.y / spacing);
+    const int gx = static_cast<int>(c.x / cell), gy = static_cast<int>(c.y / cell);
     bool free = true;
-    for (int dy = -1; dy <= 1 && free; ++dy) {
-      for (int dx = -1; dx <= 1 && free; ++dx) {
-        const int cx = gx + dx, cy = gy + dy;
-        if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) continue;
-        for (const Eigen::Vector2f& q : grid[static_cast<size_t>(cy) * gw + cx]) {
-          if ((q - Eigen::Vector2f(c.x, c.y)).squaredNorm() < spacing2) {
-            free = false;
-            break;
-          }
+    for (int cy = std::max(0, gy - 2); cy <= std::min(gh - 1, gy + 2) && free; ++cy) {
+      const Eigen::Vector2f* row = &grid[static_cast<size_t>(cy) * gw];
+      for (int cx = std::max(0, gx - 2); cx <= std::min(gw - 1, gx + 2); ++cx) {
+        const Eigen::Vector2f& q = row[cx];
+        // NaN compares false: empty cells never block.
+        if ((q.x() - c.x) * (q.x() - c.x) + (q.y() - c.y) * (q.y() - c.y) < spacing2) {
+          free = false;
+          break;
         }
       }
     }
     if (!free) continue;
-    grid[static_cast<size_t>(gy) * gw + gx].emplace_back(c.x, c.y);
+    grid[static_cast<size_t>(gy) * gw + gx] = Eigen::Vector2f(c.x, c.y);
 
     EdgePrimitive2D p;
     p.position = Eigen::Vector2d(c.x, c.y);
@@ -478,7 +509,8 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr, const Primiti
     p.coherence = m.coherence.at<float>(c.py, c.px);
     p.kind = kind;
     p.length = length;
-    p.orientation = RefineOrientation(per_row, p.position, p.orientation, line_fit_radius);
+    p.orientation =
+        RefineOrientation(per_row, cand_index, p.position, p.orientation, line_fit_radius);
     p.phase = PhaseAt(m, p.position, p.orientation);
     p.confidence = std::min(1.0, p.amplitude / options.full_confidence_amplitude) *
                    std::clamp(p.coherence, 0.0, 1.0);

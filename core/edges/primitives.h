@@ -10,12 +10,11 @@
 // (right), -pi/2 for a step from bright to dark.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <ostream>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core.hpp>
 
 #include "core/common/errors.h"
 
@@ -27,13 +26,13 @@ const char* ToString(IntrinsicDimension d);
 
 struct EdgePrimitive2D {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // px, sub-pixel, pixel centres at integers
-  double orientation = 0;  // rad in [0, pi), direction of the edge line
-  double phase = 0;        // rad in (-pi, pi], along the normal (see the file comment)
-  double amplitude = 0;    // local amplitude, in units of the contrast of a grey step in [0, 1]
-  double coherence = 0;    // [0, 1], structure-tensor coherence of the Riesz components
-  double confidence = 0;   // [0, 1], from amplitude and coherence
-  double length = 0;       // px, the fixed length of the primitive's segment
-  IntrinsicDimension kind = IntrinsicDimension::kI1D;  // kI1D or kI2D (never kI0D)
+  double orientation = 0;                              // rad in [0, pi), direction of the edge line
+  double phase = 0;       // rad in (-pi, pi], along the normal (see the file comment)
+  double amplitude = 0;   // local amplitude, in units of the contrast of a grey step in [0, 1]
+  double coherence = 0;   // [0, 1], structure-tensor coherence of the Riesz components
+  double confidence = 0;  // [0, 1], from amplitude and coherence
+  double length = 0;      // px, the fixed length of the primitive's segment
+  IntrinsicDimension kind = IntrinsicDimension::kI1D;       // kI1D or kI2D (never kI0D)
   Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();    // linear RGB at position - offset*n
   Eigen::Vector3f colour_middle = Eigen::Vector3f::Zero();  // linear RGB on the edge
   Eigen::Vector3f colour_right = Eigen::Vector3f::Zero();   // linear RGB at position + offset*n
@@ -60,7 +59,7 @@ struct PrimitiveOptions {
   double line_fit_radius = 8.0;   // px at reference width: orientation from a line fit to the
                                   // sub-pixel edge points within this radius
   double full_confidence_amplitude = 0.15;  // step contrast at which amplitude confidence is 1
-  bool keep_i2d = true;           // also place primitives at i2D points (shown, not matched)
+  bool keep_i2d = true;  // also place primitives at i2D points (shown, not matched)
 
   template <class V>
   void Visit(V&& v) {
@@ -85,13 +84,13 @@ struct PrimitiveOptions {
 
 // Per-pixel local phase analysis of a grey image. All CV_32FC1, the input's size.
 struct MonogenicSignal {
-  cv::Mat even;         // band-passed image
-  cv::Mat odd_x;        // Riesz components of the band-passed image
+  cv::Mat even;   // band-passed image
+  cv::Mat odd_x;  // Riesz components of the band-passed image
   cv::Mat odd_y;
-  cv::Mat amplitude;    // sqrt(even^2 + odd_x^2 + odd_y^2), step-contrast units
-  cv::Mat normal_x;     // unit normal (across the edge) from the smoothed structure tensor
-  cv::Mat normal_y;     // of the Riesz components; its sign is arbitrary
-  cv::Mat coherence;    // [0, 1]
+  cv::Mat amplitude;  // sqrt(even^2 + odd_x^2 + odd_y^2), step-contrast units
+  cv::Mat normal_x;   // unit normal (across the edge) from the smoothed structure tensor
+  cv::Mat normal_y;   // of the Riesz components; its sign is arbitrary
+  cv::Mat coherence;  // [0, 1]
 };
 
 // Edge-line orientation in [0, pi) at pixel (x, y), perpendicular to the tensor normal.

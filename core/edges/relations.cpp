@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "core/edges/relations.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "core/common/errors.h"
 #include "core/geometry/colour.h"
@@ -16,7 +16,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 // The side colour of `c` that faces `towards` in the left image (see Contour's side convention).
-Eigen::Vector3f FacingColour(const Contour& c, const Eigen::Vector3d& towards, const StereoRig& rig) {
+Eigen::Vector3f FacingColour(const Contour& c, const Eigen::Vector3d& towards,
+                             const StereoRig& rig) {
   const PinholeCamera& cam = rig.camera;
   const Eigen::Vector2d p = cam.Project(c.centre);
   const Eigen::Vector2d ahead = cam.Project(c.centre + 0.01 * c.centre.z() * c.direction);

@@ -2,10 +2,9 @@
 // Contour relations: coplanarity and co-colority (DESIGN section 5, "Contour relations").
 #pragma once
 
+#include <Eigen/Core>
 #include <ostream>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/edges/contours.h"
 #include "core/geometry/camera.h"

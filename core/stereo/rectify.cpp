@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "core/stereo/rectify.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -53,19 +53,18 @@ StereoFrame RectifyPair(const cv::Mat& left, const cv::Mat& right, const Calibra
     const cv::Mat& d = std::string(name) == "D1" ? calib.D1 : calib.D2;
     const size_t n = d.total();
     if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
-      throw InputError(where, name,
-                       fmt::format("expected 4, 5, 8, 12 or 14 distortion coefficients, got {}", n));
+      throw InputError(
+          where, name,
+          fmt::format("expected 4, 5, 8, 12 or 14 distortion coefficients, got {}", n));
     }
   }
 
   cv::Mat r1, r2, p1, p2, q;
-  cv::stereoRectify(calib.M1, calib.D1, calib.M2, calib.D2, calib.image_size, calib.R, calib.T,
-                    r1, r2, p1, p2, q, cv::CALIB_ZERO_DISPARITY, 0.0, calib.image_size);
+  cv::stereoRectify(calib.M1, calib.D1, calib.M2, calib.D2, calib.image_size, calib.R, calib.T, r1,
+                    r2, p1, p2, q, cv::CALIB_ZERO_DISPARITY, 0.0, calib.image_size);
   cv::Mat map1x, map1y, map2x, map2y;
-  cv::initUndistortRectifyMap(calib.M1, calib.D1, r1, p1, calib.image_size, CV_32FC1, map1x,
-                              map1y);
-  cv::initUndistortRectifyMap(calib.M2, calib.D2, r2, p2, calib.image_size, CV_32FC1, map2x,
-                              map2y);
+  cv::initUndistortRectifyMap(calib.M1, calib.D1, r1, p1, calib.image_size, CV_32FC1, map1x, map1y);
+  cv::initUndistortRectifyMap(calib.M2, calib.D2, r2, p2, calib.image_size, CV_32FC1, map2x, map2y);
   StereoFrame frame;
   cv::remap(left, frame.left, map1x, map1y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   cv::remap(right, frame.right, map2x, map2y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
@@ -96,10 +95,10 @@ StereoFrame LoadStereoPair(const fs::path& left, const fs::path& right, const fs
                                  r.rows, l.cols, l.rows));
   }
   if (l.size() != c.image_size) {
-    throw InputError("--left", left.string(),
-                     fmt::format("image size {}x{} differs from the calibration's {}x{} ({})",
-                                 l.cols, l.rows, c.image_size.width, c.image_size.height,
-                                 calib.string()));
+    throw InputError(
+        "--left", left.string(),
+        fmt::format("image size {}x{} differs from the calibration's {}x{} ({})", l.cols, l.rows,
+                    c.image_size.width, c.image_size.height, calib.string()));
   }
   return RectifyPair(l, r, c, calib);
 }

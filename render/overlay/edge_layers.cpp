@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "render/overlay/edge_layers.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
 #include "render/overlay/draw_util.h"
@@ -21,7 +21,8 @@ cv::Point Fixed(const Eigen::Vector2d& p) {
 
 void Bar(cv::Mat& image, const Eigen::Vector2d& centre, const Eigen::Vector2d& half,
          const cv::Scalar& colour, int thickness) {
-  cv::line(image, Fixed(centre - half), Fixed(centre + half), colour, thickness, cv::LINE_AA, kShift);
+  cv::line(image, Fixed(centre - half), Fixed(centre + half), colour, thickness, cv::LINE_AA,
+           kShift);
 }
 
 // Depth colour map: near = red, far = blue (OpenCV's JET reversed over [z_near, z_far]).
@@ -34,16 +35,24 @@ cv::Scalar DepthColour(double z, double z_near, double z_far) {
   return {static_cast<double>(b[0]), static_cast<double>(b[1]), static_cast<double>(b[2])};
 }
 
+// An edge-branch layer over a dimmed copy of `image`, counts still to fill in.
+ReportLayer NewLayer(std::string id, std::string title, std::string caption, const cv::Mat& image) {
+  ReportLayer layer;
+  layer.id = std::move(id);
+  layer.title = std::move(title);
+  layer.branch = "edges";
+  layer.caption = std::move(caption);
+  layer.image = DimmedBackground(image);
+  return layer;
+}
+
 ReportLayer PrimitiveLayer(const cv::Mat& image, const std::vector<EdgePrimitive2D>& primitives,
                            const std::string& side) {
-  ReportLayer layer;
-  layer.id = "edges-primitives-" + side;
-  layer.title = fmt::format("2D edge primitives ({} image)", side);
-  layer.branch = "edges";
-  layer.caption =
+  ReportLayer layer = NewLayer(
+      "edges-primitives-" + side, fmt::format("2D edge primitives ({} image)", side),
       "Each bar is a primitive along its edge, drawn in its on-edge colour; i1D (edge-like) "
-      "bars are plain, i2D (corner/texture-like) ones carry a white ring.";
-  layer.image = DimmedBackground(image);
+      "bars are plain, i2D (corner/texture-like) ones carry a white ring.",
+      image);
   long i1d = 0, i2d = 0;
   for (const EdgePrimitive2D& p : primitives) {
     const Eigen::Vector2d half = 0.5 * p.length * p.Tangent();
@@ -58,9 +67,7 @@ ReportLayer PrimitiveLayer(const cv::Mat& image, const std::vector<EdgePrimitive
       ++i1d;
     }
   }
-  layer.counts = {{"primitives", static_cast<long>(primitives.size())},
-                  {"i1D", i1d},
-                  {"i2D", i2d}};
+  layer.counts = {{"primitives", static_cast<long>(primitives.size())}, {"i1D", i1d}, {"i2D", i2d}};
   return layer;
 }
 
@@ -74,21 +81,18 @@ std::vector<ReportLayer> DrawEdgeLayers(const StereoFrame& frame, const EdgeBran
 
   // Matched segments coloured by depth, drawn as their left primitive's bar.
   {
-    ReportLayer layer;
-    layer.id = "edges-segments";
-    layer.title = "3D line segments (matched primitives)";
-    layer.branch = "edges";
     double z_near = 1e9, z_far = 0;
     for (const LineSegment3D& s : r.segments) {
       z_near = std::min(z_near, s.position.z());
       z_far = std::max(z_far, s.position.z());
     }
     if (r.segments.empty()) z_near = z_far = 0;
-    layer.caption = fmt::format(
-        "Matched primitives in the left image coloured by depth: red {:.2f} m (near) to blue "
-        "{:.2f} m (far).",
-        z_near, z_far);
-    layer.image = DimmedBackground(frame.left);
+    ReportLayer layer = NewLayer(
+        "edges-segments", "3D line segments (matched primitives)",
+        fmt::format("Matched primitives in the left image coloured by depth: red {:.2f} m (near) "
+                    "to blue {:.2f} m (far).",
+                    z_near, z_far),
+        frame.left);
     for (const LineSegment3D& s : r.segments) {
       const Eigen::Vector2d p = cam.Project(s.position);
       const Eigen::Vector2d q = cam.Project(s.position + 0.5 * s.length * s.direction);
@@ -111,29 +115,24 @@ std::vector<ReportLayer> DrawEdgeLayers(const StereoFrame& frame, const EdgeBran
     }
   };
   {
-    ReportLayer layer;
-    layer.id = "edges-contours";
-    layer.title = "Contours";
-    layer.branch = "edges";
-    layer.caption = "Each contour's fitted 3D polyline projected into the left image in its own "
-                    "colour, dots at its two ends.";
-    layer.image = DimmedBackground(frame.left);
+    ReportLayer layer = NewLayer("edges-contours", "Contours",
+                                 "Each contour's fitted 3D polyline projected into the left image "
+                                 "in its own colour, dots at its two ends.",
+                                 frame.left);
     long points = 0;
     for (const Contour& c : r.contours) {
       draw_contour(layer.image, c, DistinctColour(c.id.value));
       points += static_cast<long>(c.polyline.size());
     }
-    layer.counts = {{"contours", static_cast<long>(r.contours.size())}, {"polyline points", points}};
+    layer.counts = {{"contours", static_cast<long>(r.contours.size())},
+                    {"polyline points", points}};
     layers.push_back(std::move(layer));
   }
   {
-    ReportLayer layer;
-    layer.id = "edges-contour-pairs";
-    layer.title = "Coplanar co-coloured contour pairs";
-    layer.branch = "edges";
-    layer.caption = "Each pair in its own colour: both contours and a thin line joining their "
-                    "centres.";
-    layer.image = DimmedBackground(frame.left);
+    ReportLayer layer = NewLayer(
+        "edges-contour-pairs", "Coplanar co-coloured contour pairs",
+        "Each pair in its own colour: both contours and a thin line joining their centres.",
+        frame.left);
     std::vector<const Contour*> by_id(r.contours.size(), nullptr);
     for (const Contour& c : r.contours) {
       if (c.id.value >= 0 && c.id.value < static_cast<int>(by_id.size())) by_id[c.id.value] = &c;

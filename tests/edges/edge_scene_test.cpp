@@ -1,18 +1,19 @@
 // SPDX-License-Identifier: MIT
 // The edge branch on a rendered scene, against the renderer's ground truth.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <vector>
-
-#include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "core/edges/edge_branch.h"
 #include "core/io/stereo_frame.h"
 #include "render/embree/stereo_renderer.h"
+#include "render/overlay/draw_util.h"
 #include "render/overlay/edge_layers.h"
 #include "tests/edges/edge_test_scene.h"
 #include "tests/testing/test_paths.h"
@@ -44,7 +45,8 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                         const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (a + t * ab - p).norm();
@@ -79,7 +81,8 @@ class EdgeScene : public ::testing::Test {
     const Eigen::Isometry3d cam_from_world = scene_->rig.world_from_cam->inverse();
     std::array<Edge3D, 4> out;
     const auto edges = testing::TopEdges(scene_->objects[object]);
-    for (int k = 0; k < 4; ++k) out[k] = {cam_from_world * edges[k].first, cam_from_world * edges[k].second};
+    for (int k = 0; k < 4; ++k)
+      out[k] = {cam_from_world * edges[k].first, cam_from_world * edges[k].second};
     return out;
   }
 
@@ -154,20 +157,22 @@ TEST_F(EdgeScene, SegmentDepthMedianErrorAtMost2mm) {
     }
     if (lo > 0 && hi - lo < 0.004) {
       const double fx = p.position.x() - x, fy = p.position.y() - y;
-      const double z = (1 - fy) * ((1 - fx) * depth.at<float>(y, x) + fx * depth.at<float>(y, x + 1)) +
-                       fy * ((1 - fx) * depth.at<float>(y + 1, x) + fx * depth.at<float>(y + 1, x + 1));
+      const double z =
+          (1 - fy) * ((1 - fx) * depth.at<float>(y, x) + fx * depth.at<float>(y, x + 1)) +
+          fy * ((1 - fx) * depth.at<float>(y + 1, x) + fx * depth.at<float>(y + 1, x + 1));
       smooth_errors.push_back(std::abs(s.position.z() - z));
     }
   }
   ASSERT_GE(errors.size(), 150u) << "too few 3D segments";
   const double median = Median(errors);
-  std::printf("%zu segments, median depth error %.2f mm (3x3 nearest surface); %zu on continuous "
-              "surfaces: median %.2f mm at the primitive's own position\n",
-              errors.size(), median * 1000, smooth_errors.size(), Median(smooth_errors) * 1000);
+  std::printf(
+      "%zu segments, median depth error %.2f mm (3x3 nearest surface); %zu on continuous "
+      "surfaces: median %.2f mm at the primitive's own position\n",
+      errors.size(), median * 1000, smooth_errors.size(), Median(smooth_errors) * 1000);
   EXPECT_LE(Median(smooth_errors), 0.002);
   RecordProperty("median_depth_error_mm", std::to_string(median * 1000));
-  EXPECT_LE(median, 0.002) << "median depth error " << median * 1000 << " mm over "
-                           << errors.size() << " segments";
+  EXPECT_LE(median, 0.002) << "median depth error " << median * 1000 << " mm over " << errors.size()
+                           << " segments";
   // Gross errors (wrong matches) stay rare.
   const auto gross = std::count_if(errors.begin(), errors.end(), [](double e) { return e > 0.02; });
   EXPECT_LT(gross, static_cast<long>(errors.size() / 10)) << gross << " segments off by > 2 cm";
@@ -186,13 +191,15 @@ TEST_F(EdgeScene, TopEdgeDirectionsWithin10Deg) {
                                 180 / kPi);
       }
       if (!angles.empty()) {
-        std::printf("object %d top edge: %zu segments, median direction error %.1f deg "
-                    "(two-plane stereo direction alone: %.1f deg)\n",
-                    object, angles.size(), Median(angles), Median(stereo_angles));
+        std::printf(
+            "object %d top edge: %zu segments, median direction error %.1f deg "
+            "(two-plane stereo direction alone: %.1f deg)\n",
+            object, angles.size(), Median(angles), Median(stereo_angles));
       }
       if (VisibleSamples(e).size() < 10) continue;
       ASSERT_GE(angles.size(), 4u) << "object " << object << ": too few segments on a top edge";
-      const auto within = std::count_if(angles.begin(), angles.end(), [](double a) { return a < 10; });
+      const auto within =
+          std::count_if(angles.begin(), angles.end(), [](double a) { return a < 10; });
       EXPECT_GE(within, static_cast<long>(0.9 * angles.size()))
           << "object " << object << ": median angle " << Median(angles) << " deg";
     }
@@ -272,7 +279,8 @@ TEST_F(EdgeScene, OppositeTopEdgesOfABoxAreCoplanarAndCocoloured) {
     EXPECT_TRUE(r.cocoloured) << "colour distance " << r.colour_distance;
     EXPECT_TRUE(HasPair(result_->contour_pairs, a.id.value, b.id.value)) << a << "\n" << b;
     // The common plane is the box top: its normal is the world up direction.
-    const Eigen::Vector3d up = scene_->rig.world_from_cam->inverse().linear() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up =
+        scene_->rig.world_from_cam->inverse().linear() * Eigen::Vector3d::UnitZ();
     EXPECT_GT(std::abs(r.normal.dot(up)), std::cos(10 * kPi / 180));
   }
   EXPECT_GE(pairs_checked, 1);
@@ -313,6 +321,57 @@ TEST_F(EdgeScene, HierarchyJsonHasTheFourKeys) {
   if (!result_->segments.empty()) {
     const auto& s = j["segments3d"][0];
     EXPECT_DOUBLE_EQ(s["position"][2].get<double>(), result_->segments[0].position.z());
+  }
+}
+
+long CountOf(const ReportLayer& layer, const std::string& name) {
+  for (const auto& [n, v] : layer.counts) {
+    if (n == name) return v;
+  }
+  return -1;
+}
+
+TEST_F(EdgeScene, LayersDrawEveryFeatureWithCounts) {
+  const std::vector<ReportLayer> layers = DrawEdgeLayers(*frame_, *result_);
+  const std::vector<std::string> ids = {"edges-primitives-left", "edges-primitives-right",
+                                        "edges-segments", "edges-contours", "edges-contour-pairs"};
+  ASSERT_EQ(layers.size(), ids.size());
+  const cv::Mat background = DimmedBackground(frame_->left);
+  for (size_t k = 0; k < ids.size(); ++k) {
+    const ReportLayer& l = layers[k];
+    EXPECT_EQ(l.id, ids[k]);
+    EXPECT_EQ(l.branch, "edges");
+    EXPECT_FALSE(l.title.empty());
+    EXPECT_FALSE(l.caption.empty());
+    EXPECT_FALSE(l.counts.empty());
+    ASSERT_EQ(l.image.type(), CV_8UC3);
+    ASSERT_EQ(l.image.size(), frame_->left.size());
+  }
+  EXPECT_EQ(CountOf(layers[0], "primitives"), static_cast<long>(result_->left.size()));
+  EXPECT_EQ(CountOf(layers[0], "i1D") + CountOf(layers[0], "i2D"),
+            static_cast<long>(result_->left.size()));
+  EXPECT_EQ(CountOf(layers[1], "primitives"), static_cast<long>(result_->right.size()));
+  EXPECT_EQ(CountOf(layers[2], "segments"), static_cast<long>(result_->segments.size()));
+  EXPECT_EQ(CountOf(layers[3], "contours"), static_cast<long>(result_->contours.size()));
+  EXPECT_EQ(CountOf(layers[4], "pairs"), static_cast<long>(result_->contour_pairs.size()));
+  // Every left primitive leaves a mark at its position.
+  cv::Mat diff;
+  cv::absdiff(layers[0].image, background, diff);
+  int marked = 0;
+  for (const EdgePrimitive2D& p : result_->left) {
+    const cv::Vec3b d = diff.at<cv::Vec3b>(static_cast<int>(std::lround(p.position.y())),
+                                           static_cast<int>(std::lround(p.position.x())));
+    if (d[0] + d[1] + d[2] > 0) ++marked;
+  }
+  EXPECT_GE(marked, static_cast<int>(0.95 * result_->left.size()));
+  // Each contour is drawn in its own colour at its first polyline point.
+  for (const Contour& c : result_->contours) {
+    const Eigen::Vector2d uv = frame_->rig.camera.Project(c.polyline.front());
+    const cv::Vec3b px = layers[3].image.at<cv::Vec3b>(static_cast<int>(std::lround(uv.y())),
+                                                       static_cast<int>(std::lround(uv.x())));
+    const cv::Scalar want = DistinctColour(c.id.value);
+    EXPECT_LT(std::abs(px[0] - want[0]) + std::abs(px[1] - want[1]) + std::abs(px[2] - want[2]), 60)
+        << c;
   }
 }
 

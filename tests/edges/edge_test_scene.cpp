@@ -83,10 +83,10 @@ Scene EdgeTestScene(int width, int height) {
       std::make_shared<const cv::Mat>(BakeTexture(table_tex, s.table.size, 800, 1024));
   s.table.part.material.albedo = table_tex.colour;
 
-  s.objects.push_back(Box("box-a", {0.10, 0.07, 0.12}, {-0.075, 0.04}, 40,
-                          {0.75, 0.55, 0.08}, {0.55, 0.08, 0.06}, {0.12, 0.35, 0.10}));
-  s.objects.push_back(Box("box-b", {0.08, 0.08, 0.09}, {0.09, 0.0}, -35,
-                          {0.08, 0.18, 0.60}, {0.60, 0.60, 0.58}, {0.45, 0.20, 0.45}));
+  s.objects.push_back(Box("box-a", {0.10, 0.07, 0.12}, {-0.075, 0.04}, 40, {0.75, 0.55, 0.08},
+                          {0.55, 0.08, 0.06}, {0.12, 0.35, 0.10}));
+  s.objects.push_back(Box("box-b", {0.08, 0.08, 0.09}, {0.09, 0.0}, -35, {0.08, 0.18, 0.60},
+                          {0.60, 0.60, 0.58}, {0.45, 0.20, 0.45}));
   return s;
 }
 

@@ -3,10 +3,9 @@
 // plain-coloured faces on a lightly textured table, seen from ~0.6 m like the demo scenes.
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 #include "core/scene/scene.h"
 

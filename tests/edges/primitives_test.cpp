@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // 2D edge primitives on synthetic images with known answers.
-#include <cmath>
+#include "core/edges/primitives.h"
 
 #include <gtest/gtest.h>
-#include <opencv2/core.hpp>
 
-#include "core/edges/primitives.h"
+#include <cmath>
+#include <opencv2/core.hpp>
 
 namespace ecvgrasp {
 namespace {
@@ -70,9 +70,8 @@ TEST_P(StepEdge, OrientationWithin2DegAndPositionWithinPoint2Px) {
   const double o = GetParam() * kPi / 180.0;
   // A fractional offset from the pixel grid so the sub-pixel fit is actually exercised.
   const Eigen::Vector2d centre(100.37, 99.71);
-  const cv::Mat image = Render([&](double x, double y) {
-    return SignedDistance(x, y, centre, o) > 0 ? 0.75 : 0.25;
-  });
+  const cv::Mat image =
+      Render([&](double x, double y) { return SignedDistance(x, y, centre, o) > 0 ? 0.75 : 0.25; });
   const auto primitives = InnerI1D(ExtractPrimitives(image, UnscaledOptions()), 20);
   ASSERT_GE(primitives.size(), 15u);
   for (const auto& p : primitives) {
@@ -87,8 +86,8 @@ TEST_P(StepEdge, OrientationWithin2DegAndPositionWithinPoint2Px) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, StepEdge, ::testing::Values(0.0, 20.0, 45.0, 70.0, 90.0, 110.0,
-                                                             160.0));
+INSTANTIATE_TEST_SUITE_P(Angles, StepEdge,
+                         ::testing::Values(0.0, 20.0, 45.0, 70.0, 90.0, 110.0, 160.0));
 
 TEST(Primitives, MinimumSpacingHolds) {
   const cv::Mat image = Render([](double x, double y) {
@@ -130,7 +129,8 @@ double PhaseAtCentre(const cv::Mat& image, double x_centre) {
 
 TEST(Primitives, PhaseDistinguishesBrightLineDarkLineAndStep) {
   const double xc = 100.3;
-  const cv::Mat bright = Render([&](double x, double) { return std::abs(x - xc) < 1.5 ? 0.8 : 0.3; });
+  const cv::Mat bright =
+      Render([&](double x, double) { return std::abs(x - xc) < 1.5 ? 0.8 : 0.3; });
   const cv::Mat dark = Render([&](double x, double) { return std::abs(x - xc) < 1.5 ? 0.2 : 0.7; });
   const cv::Mat step = Render([&](double x, double) { return x < xc ? 0.3 : 0.7; });
   const double pb = PhaseAtCentre(bright, xc);
@@ -164,7 +164,8 @@ TEST(Primitives, FlatRegionsAreI0DAndHaveNoPrimitives) {
 
 TEST(Primitives, CornerIsI2D) {
   // A bright quadrant: the corner at (100.5, 100.5) has two orientations.
-  const cv::Mat image = Render([](double x, double y) { return x > 100.5 && y > 100.5 ? 0.8 : 0.2; });
+  const cv::Mat image =
+      Render([](double x, double y) { return x > 100.5 && y > 100.5 ? 0.8 : 0.2; });
   const PrimitiveOptions options = UnscaledOptions();
   const MonogenicSignal m = ComputeMonogenic(GreyFromBgr(image), options.wavelength,
                                              options.bandwidth, options.tensor_sigma);
@@ -180,8 +181,8 @@ TEST(Primitives, ColoursAreSampledOnBothSides) {
   for (int r = 0; r < kSize; ++r) {
     for (int c = 0; c < kSize; ++c) {
       // BGR: red on the left (-n) side, blue on the right (+n) side.
-      image.at<cv::Vec3b>(r, c) = SignedDistance(c, r, centre, o) < 0 ? cv::Vec3b(20, 20, 200)
-                                                                       : cv::Vec3b(200, 40, 20);
+      image.at<cv::Vec3b>(r, c) =
+          SignedDistance(c, r, centre, o) < 0 ? cv::Vec3b(20, 20, 200) : cv::Vec3b(200, 40, 20);
     }
   }
   const auto primitives = InnerI1D(ExtractPrimitives(image, UnscaledOptions()), 20);

@@ -1,19 +1,20 @@
 // SPDX-License-Identifier: MIT
 // Real-looking input: pairs read from disk with their calibration, rectified when needed, and
 // the bad inputs a user can give (each an InputError naming what is wrong).
+#include "core/stereo/rectify.h"
+
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "core/edges/edge_branch.h"
-#include "core/stereo/rectify.h"
 #include "render/embree/stereo_renderer.h"
 #include "tests/edges/edge_test_scene.h"
 #include "tests/testing/test_paths.h"
@@ -98,7 +99,8 @@ TEST_F(RealPair, OpenCvStereoYamlIsRectifiedAndGivesSegmentsAtTheRightDepth) {
     std::vector<cv::Point2f> raw_px;
     raw_px.reserve(static_cast<size_t>(size.area()));
     for (int y = 0; y < size.height; ++y) {
-      for (int x = 0; x < size.width; ++x) raw_px.emplace_back(static_cast<float>(x), static_cast<float>(y));
+      for (int x = 0; x < size.width; ++x)
+        raw_px.emplace_back(static_cast<float>(x), static_cast<float>(y));
     }
     std::vector<cv::Point2f> rect_px;
     cv::undistortPoints(raw_px, rect_px, m, d, rect_from_raw, k_rect);
@@ -126,7 +128,8 @@ TEST_F(RealPair, OpenCvStereoYamlIsRectifiedAndGivesSegmentsAtTheRightDepth) {
     fs << "image_width" << size.width << "image_height" << size.height;
     fs << "M1" << m1 << "D1" << d1 << "M2" << m2 << "D2" << d2 << "R" << r << "T" << t;
   }
-  const StereoFrame loaded = LoadStereoPair(dir / "left.png", dir / "right.png", dir / "stereo.yml");
+  const StereoFrame loaded =
+      LoadStereoPair(dir / "left.png", dir / "right.png", dir / "stereo.yml");
   EXPECT_EQ(loaded.left.size(), size);
   EXPECT_NEAR(loaded.rig.baseline, frame_->rig.baseline, 1e-6);
   cv::imwrite((dir / "rectified_left.png").string(), loaded.left);
@@ -146,9 +149,35 @@ void ExpectInputError(F&& f, std::initializer_list<const char*> words) {
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     const std::string what = std::string(e.what()) + " " + e.where() + " " + e.field();
-    for (const char* w : words) EXPECT_NE(what.find(w), std::string::npos) << what << " lacks " << w;
+    for (const char* w : words)
+      EXPECT_NE(what.find(w), std::string::npos) << what << " lacks " << w;
   }
 }
+
+// One matrix of an OpenCV FileStorage YAML file.
+std::string YamlMatrix(const std::string& name, int rows, int cols, const std::string& data) {
+  return name + ": !!opencv-matrix\n  rows: " + std::to_string(rows) +
+         "\n  cols: " + std::to_string(cols) + "\n  dt: d\n  data: [" + data + "]\n";
+}
+
+// OpenCV's usual two-camera YAML for 64 x 48 px cameras, with fields left out on request.
+struct StereoYaml {
+  int width = 64, height = 48;
+  std::string t = "-0.1, 0, 0";
+  bool distortion = true;
+  bool m2 = true;
+
+  std::string Text() const {
+    const std::string k = "60, 0, 32, 0, 60, 24, 0, 0, 1";
+    std::string y = "image_width: " + std::to_string(width) +
+                    "\nimage_height: " + std::to_string(height) + "\n" + YamlMatrix("M1", 3, 3, k);
+    if (distortion) y += YamlMatrix("D1", 1, 5, "0, 0, 0, 0, 0");
+    if (m2) y += YamlMatrix("M2", 3, 3, k);
+    if (distortion) y += YamlMatrix("D2", 1, 5, "0, 0, 0, 0, 0");
+    y += YamlMatrix("R", 3, 3, "1, 0, 0, 0, 1, 0, 0, 0, 1");
+    return y + YamlMatrix("T", 3, 1, t);
+  }
+};
 
 class BadInput : public ::testing::Test {
  protected:
@@ -164,13 +193,18 @@ class BadInput : public ::testing::Test {
   void WriteYaml(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << "%YAML:1.0\n---\n" << text;
   }
+  void Load(const std::string& calib, const std::string& left = "left.png",
+            const std::string& right = "right.png") {
+    LoadStereoPair(dir_ / left, dir_ / right, dir_ / calib);
+  }
   fs::path dir_;
 };
 
 TEST_F(BadInput, MismatchedImageSizes) {
   cv::imwrite((dir_ / "right.png").string(), cv::Mat(48, 60, CV_8UC3, cv::Scalar(1, 2, 3)));
-  ExpectInputError([&] { LoadStereoPair(dir_ / "left.png", dir_ / "right.png", dir_ / "calib.yml"); },
-                   {"right.png", "60x48", "64x48"});
+  ExpectInputError([&] { Load("calib.yml"); }, {"right.png", "60x48", "64x48"});
+  WriteYaml("stereo.yml", StereoYaml{}.Text());
+  ExpectInputError([&] { Load("stereo.yml"); }, {"right.png", "60x48", "64x48"});
   StereoFrame f;
   f.left = cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(0));
   f.right = cv::Mat(48, 60, CV_8UC3, cv::Scalar::all(0));
@@ -179,69 +213,49 @@ TEST_F(BadInput, MismatchedImageSizes) {
 }
 
 TEST_F(BadInput, ImageSizeDisagreesWithCalibration) {
-  WriteYaml("stereo.yml",
-            "image_width: 640\nimage_height: 480\n"
-            "M1: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [60, 0, 32, 0, 60, 24, 0, 0, 1]\n"
-            "D1: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n  data: [0, 0, 0, 0, 0]\n"
-            "M2: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [60, 0, 32, 0, 60, 24, 0, 0, 1]\n"
-            "D2: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n  data: [0, 0, 0, 0, 0]\n"
-            "R: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
-            "T: !!opencv-matrix\n  rows: 3\n  cols: 1\n  dt: d\n  data: [-0.1, 0, 0]\n");
-  ExpectInputError([&] { LoadStereoPair(dir_ / "left.png", dir_ / "right.png", dir_ / "stereo.yml"); },
-                   {"64x48", "640x480"});
+  StereoYaml y;
+  y.width = 640;
+  y.height = 480;
+  WriteYaml("stereo.yml", y.Text());
+  ExpectInputError([&] { Load("stereo.yml"); }, {"64x48", "640x480"});
 }
 
 TEST_F(BadInput, MissingCalibrationFields) {
-  WriteYaml("stereo.yml",
-            "image_width: 64\nimage_height: 48\n"
-            "M1: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [60, 0, 32, 0, 60, 24, 0, 0, 1]\n"
-            "D1: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n  data: [0, 0, 0, 0, 0]\n"
-            "D2: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n  data: [0, 0, 0, 0, 0]\n"
-            "T: !!opencv-matrix\n  rows: 3\n  cols: 1\n  dt: d\n  data: [-0.1, 0, 0]\n");
-  ExpectInputError([&] { LoadStereoPair(dir_ / "left.png", dir_ / "right.png", dir_ / "stereo.yml"); },
-                   {"stereo.yml", "M2"});
-  WriteYaml("nosize.yml", "K: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n"
-                          "  data: [60, 0, 32, 0, 60, 24, 0, 0, 1]\nbaseline: 0.1\n");
-  ExpectInputError([&] { LoadStereoPair(dir_ / "left.png", dir_ / "right.png", dir_ / "nosize.yml"); },
-                   {"nosize.yml", "image_width"});
-  ExpectInputError([&] { LoadStereoPair(dir_ / "left.png", dir_ / "right.png", dir_ / "missing.yml"); },
-                   {"missing.yml", "not found"});
+  StereoYaml y;
+  y.m2 = false;
+  WriteYaml("stereo.yml", y.Text());
+  ExpectInputError([&] { Load("stereo.yml"); }, {"stereo.yml", "M2"});
+  WriteYaml("nosize.yml",
+            YamlMatrix("K", 3, 3, "60, 0, 32, 0, 60, 24, 0, 0, 1") + "baseline: 0.1\n");
+  ExpectInputError([&] { Load("nosize.yml"); }, {"nosize.yml", "image_width"});
+  ExpectInputError([&] { Load("missing.yml"); }, {"missing.yml", "not found"});
 }
 
 TEST_F(BadInput, NonRectifiedPairWithoutDistortion) {
-  WriteYaml("stereo.yml",
-            "image_width: 64\nimage_height: 48\n"
-            "M1: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [60, 0, 32, 0, 60, 24, 0, 0, 1]\n"
-            "M2: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [60, 0, 32, 0, 60, 24, 0, 0, 1]\n"
-            "R: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
-            "T: !!opencv-matrix\n  rows: 3\n  cols: 1\n  dt: d\n  data: [-0.1, 0, 0]\n");
-  ExpectInputError([&] { LoadStereoPair(dir_ / "left.png", dir_ / "right.png", dir_ / "stereo.yml"); },
-                   {"stereo.yml", "D1", "distortion"});
+  StereoYaml y;
+  y.distortion = false;
+  WriteYaml("stereo.yml", y.Text());
+  ExpectInputError([&] { Load("stereo.yml"); }, {"stereo.yml", "D1", "distortion"});
 }
 
 TEST_F(BadInput, VerticalOrSwappedRig) {
-  const std::string common =
-      "image_width: 64\nimage_height: 48\n"
-      "M1: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [60, 0, 32, 0, 60, 24, 0, 0, 1]\n"
-      "D1: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n  data: [0, 0, 0, 0, 0]\n"
-      "M2: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [60, 0, 32, 0, 60, 24, 0, 0, 1]\n"
-      "D2: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n  data: [0, 0, 0, 0, 0]\n"
-      "R: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n";
-  WriteYaml("vertical.yml", common + "T: !!opencv-matrix\n  rows: 3\n  cols: 1\n  dt: d\n  data: [0, -0.1, 0]\n");
-  ExpectInputError(
-      [&] { LoadStereoPair(dir_ / "left.png", dir_ / "right.png", dir_ / "vertical.yml"); },
-      {"vertical.yml", "T", "horizontal"});
-  WriteYaml("swapped.yml", common + "T: !!opencv-matrix\n  rows: 3\n  cols: 1\n  dt: d\n  data: [0.1, 0, 0]\n");
-  ExpectInputError([&] { LoadStereoPair(dir_ / "left.png", dir_ / "right.png", dir_ / "swapped.yml"); },
-                   {"swapped.yml", "T", "swap"});
+  StereoYaml y;
+  y.t = "0, -0.1, 0";
+  WriteYaml("vertical.yml", y.Text());
+  ExpectInputError([&] { Load("vertical.yml"); }, {"vertical.yml", "T", "horizontal"});
+  y.t = "0.1, 0, 0";
+  WriteYaml("swapped.yml", y.Text());
+  ExpectInputError([&] { Load("swapped.yml"); }, {"swapped.yml", "T", "swap"});
 }
 
 TEST_F(BadInput, EmptyImages) {
   std::ofstream(dir_ / "empty.png").close();  // a zero-byte file
-  ExpectInputError([&] { LoadStereoPair(dir_ / "empty.png", dir_ / "right.png", dir_ / "calib.yml"); },
-                   {"--left", "empty.png"});
-  ExpectInputError([&] { LoadStereoPair(dir_ / "left.png", dir_ / "nothing.png", dir_ / "calib.yml"); },
+  ExpectInputError([&] { Load("calib.yml", "empty.png"); }, {"--left", "empty.png"});
+  ExpectInputError([&] { Load("calib.yml", "left.png", "nothing.png"); },
                    {"--right", "nothing.png"});
+  // Unrectified pairs too.
+  WriteYaml("stereo.yml", StereoYaml{}.Text());
+  ExpectInputError([&] { Load("stereo.yml", "empty.png"); }, {"--left", "empty.png"});
   ExpectInputError([&] { RunEdgeBranch(StereoFrame{}, EdgeBranchOptions{}); }, {"--left", "empty"});
 }
 
