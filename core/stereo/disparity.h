@@ -34,7 +34,7 @@ struct DisparityOptions {
   bool pad_left = true;
   // grey levels per px: pixels whose mean |horizontal gradient| over the block window is below
   // this have nothing to match; SGBM would still fill them from its smoothness term.
-  double min_texture = 0.5;
+  double min_texture = 1.0;
 
   template <class V>
   void Visit(V&& v) {
