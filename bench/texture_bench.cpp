@@ -98,6 +98,20 @@ BENCHMARK(BM_StereoSgbmAlone)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
+// The branch's disparity stage alone (padding, SGBM, texture check).
+void BM_ComputeDisparity(benchmark::State& state) {
+  const StereoFrame& frame = DemoFrame();
+  const TextureBranchOptions options;
+  for (auto _ : state) {
+    const cv::Mat d = ComputeDisparity(frame.left, frame.right, frame.rig, options.disparity);
+    benchmark::DoNotOptimize(d.data);
+  }
+}
+BENCHMARK(BM_ComputeDisparity)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
 // The stages after the disparity, on a precomputed disparity image.
 void BM_StagesAfterDisparity(benchmark::State& state) {
   const StereoFrame& frame = DemoFrame();
