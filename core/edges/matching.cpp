@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "core/common/errors.h"
 #include "core/geometry/colour.h"
@@ -153,6 +154,46 @@ Best FindBest(const Feature& f, bool f_is_left, const std::vector<Feature>& othe
   return best;
 }
 
+// Neighbourhood support: a correct match on a surface or along an edge has neighbours (in the
+// left image) whose disparities agree up to the disparity gradient of a slanted surface; a
+// wrong match on repetitive texture (wood grain, stripes) has a disparity its neighbours do not
+// share. Keeps the segments with at least `min_support` such neighbours.
+std::vector<LineSegment3D> KeepSupported(std::vector<LineSegment3D> segments,
+                                         const MatchingOptions& o, double spacing) {
+  const double radius = o.support_radius * spacing;
+  const double cell = std::max(1.0, radius);
+  std::unordered_map<long long, std::vector<int>> grid;
+  auto key = [&](double x, double y) {
+    return (static_cast<long long>(std::floor(x / cell)) << 32) ^
+           static_cast<long long>(std::floor(y / cell) + (1LL << 31));
+  };
+  for (size_t i = 0; i < segments.size(); ++i) {
+    grid[key(segments[i].position_left.x(), segments[i].position_left.y())].push_back(
+        static_cast<int>(i));
+  }
+  std::vector<LineSegment3D> out;
+  for (const LineSegment3D& s : segments) {
+    int support = 0;
+    const Eigen::Vector2d& p = s.position_left;
+    for (int dy = -1; dy <= 1 && support < o.min_support; ++dy) {
+      for (int dx = -1; dx <= 1 && support < o.min_support; ++dx) {
+        const auto it = grid.find(key(p.x() + dx * cell, p.y() + dy * cell));
+        if (it == grid.end()) continue;
+        for (int j : it->second) {
+          const LineSegment3D& t = segments[j];
+          const double dist = (t.position_left - p).norm();
+          if (dist > radius || dist < 1e-9) continue;
+          if (std::abs(t.disparity - s.disparity) <= o.lr_tolerance + o.support_gradient * dist) {
+            ++support;
+          }
+        }
+      }
+    }
+    if (support >= o.min_support) out.push_back(s);
+  }
+  return out;
+}
+
 }  // namespace
 
 double OrientationDifference(double a, double b) {
@@ -201,6 +242,11 @@ void MatchingOptions::Check() const {
   if (!(distinct_disparity >= 0)) fail("distinct_disparity", "must be >= 0 px");
   if (!(lr_tolerance >= 0)) fail("lr_tolerance", "must be >= 0 px");
   if (!(min_confidence >= 0 && min_confidence <= 1)) fail("min_confidence", "must be in [0, 1]");
+  if (min_support < 0 || min_support > 50) fail("min_support", "must be in [0, 50]");
+  if (!(support_radius > 0 && support_radius <= 50)) fail("support_radius", "must be in (0, 50]");
+  if (!(support_gradient >= 0 && support_gradient <= 2)) {
+    fail("support_gradient", "must be in [0, 2] px/px");
+  }
 }
 
 std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& left,
@@ -215,6 +261,8 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
   const double other_min_sin = std::sin(0.5 * options.min_epipolar_angle * kDeg);
   double max_length = 0;
   for (const auto& p : left) max_length = std::max(max_length, p.length);
+  // The primitives' segment length is about their spacing: the unit of the support radius.
+  const double spacing_hint = std::max(1.0, max_length);
   for (const auto& p : right) max_length = std::max(max_length, p.length);
   const double half_extent = 0.5 * max_length + options.row_tolerance;
   const PinholeCamera& cam = rig.camera;
@@ -277,7 +325,7 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
     if (s.confidence < options.min_confidence) continue;
     out.push_back(s);
   }
-  return out;
+  return options.min_support > 0 ? KeepSupported(std::move(out), options, spacing_hint) : out;
 }
 
 }  // namespace ecvgrasp

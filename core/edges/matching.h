@@ -46,14 +46,20 @@ struct MatchingOptions {
   double max_orientation_difference = 25.0;  // deg: hard gate between left and right
   double max_phase_difference = 1.2;         // rad: hard gate
   double max_colour_distance = 30.0;         // CIELAB Delta E: gate on the better-matching side
-  double orientation_weight = 1.0;           // cost per 10 deg of orientation difference
-  double phase_weight = 1.0;                 // cost per 0.5 rad of phase difference
-  double colour_weight = 1.0;                // cost per 10 Delta E
-  double ratio = 0.8;                        // uniqueness: best cost < ratio * second best
+  // Orientation weighs little: on a slanted surface (the table seen at 45 deg) the same line's
+  // orientation differs by up to ~10 deg between the views, so a strong orientation term
+  // prefers a wrong, similarly oriented neighbour on repetitive texture.
+  double orientation_weight = 0.2;  // cost per 10 deg of orientation difference
+  double phase_weight = 1.0;        // cost per 0.5 rad of phase difference
+  double colour_weight = 1.0;       // cost per 10 Delta E
+  double ratio = 0.7;               // uniqueness: best cost < ratio * second best
   double distinct_disparity = 3.0;  // px: candidates closer than this in disparity are the same
                                     // edge (two samples of one line), not competitors
   double lr_tolerance = 1.0;        // px: left-right consistency of the disparity
   double min_confidence = 0.05;     // [0,1]: segments below it are dropped
+  int min_support = 2;              // segments: neighbours with an agreeing disparity needed
+  double support_radius = 4.0;      // primitive lengths: neighbourhood of the support test
+  double support_gradient = 0.25;   // px/px: disparity change allowed per px of distance
 
   template <class V>
   void Visit(V&& v) {
@@ -71,6 +77,9 @@ struct MatchingOptions {
     v("distinct_disparity", distinct_disparity, "px: competing candidates differ at least this");
     v("lr_tolerance", lr_tolerance, "px: left-right consistency tolerance");
     v("min_confidence", min_confidence, "[0,1]: minimum segment confidence");
+    v("min_support", min_support, "segments: neighbours with agreeing disparity (0 = off)");
+    v("support_radius", support_radius, "primitive lengths: support neighbourhood radius");
+    v("support_gradient", support_gradient, "px/px: disparity gradient allowed in the support");
   }
   void Check() const;  // throws InputError("--set", "matching.<field>", ...)
 };

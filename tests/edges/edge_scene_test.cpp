@@ -12,6 +12,7 @@
 
 #include "core/edges/edge_branch.h"
 #include "core/io/stereo_frame.h"
+#include "core/scene/scene_loader.h"
 #include "render/embree/stereo_renderer.h"
 #include "render/overlay/draw_util.h"
 #include "render/overlay/edge_layers.h"
@@ -373,6 +374,35 @@ TEST_F(EdgeScene, LayersDrawEveryFeatureWithCounts) {
     EXPECT_LT(std::abs(px[0] - want[0]) + std::abs(px[1] - want[1]) + std::abs(px[2] - want[2]), 60)
         << c;
   }
+}
+
+}  // namespace
+}  // namespace ecvgrasp
+namespace ecvgrasp {
+namespace {
+
+// A demo scene as the app renders it: label-textured objects on a wood-grain table, whose
+// repetitive grain is the hard case for sparse matching (the neighbourhood-support test and the
+// weak orientation term are what keep it from producing wrong depths).
+TEST(EdgeDemoScene, SegmentsAreAtTheRightDepthOnWoodAndLabels) {
+  const StereoFrame f =
+      RenderStereo(LoadScene(testing::ScenesDir() / "demo" / "double_apart.json"), RenderOptions{});
+  const EdgeBranchResult r = RunEdgeBranch(f, EdgeBranchOptions{});
+  std::vector<double> errors;
+  for (const LineSegment3D& s : r.segments) {
+    errors.push_back(NearestSurfaceDepthError(f.gt.depth, s.position_left.x(), s.position_left.y(),
+                                              s.position.z(), 1));
+  }
+  ASSERT_GE(errors.size(), 500u);
+  const auto gross = std::count_if(errors.begin(), errors.end(), [](double e) { return e > 0.02; });
+  std::printf(
+      "demo scene: %zu + %zu primitives, %zu segments, median depth error %.2f mm, %ld "
+      "off by > 2 cm, %zu contours, %zu pairs\n",
+      r.left.size(), r.right.size(), r.segments.size(), Median(errors) * 1000,
+      static_cast<long>(gross), r.contours.size(), r.contour_pairs.size());
+  EXPECT_LE(Median(errors), 0.002);
+  EXPECT_LT(gross, static_cast<long>(errors.size() / 10));
+  EXPECT_FALSE(r.contours.empty());
 }
 
 }  // namespace
