@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 // End-to-end tests of the ecvgrasp executable: help, exit codes, error lines, the output
 // contract of `render`, byte-for-byte determinism, and that bad input leaves nothing behind.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <fstream>
-#include <sstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "core/io/calib_io.h"
 #include "core/io/image_io.h"
@@ -53,8 +53,8 @@ TEST(Cli, HelpListsEveryCommandAndExitsZero) {
 }
 
 TEST(Cli, BadUsageIsExitTwoWithOneLine) {
-  for (const char* args : {"", "frobnicate", "render", "render nosuch.json",
-                           "report --out x", "analyze --left a.png --out x"}) {
+  for (const char* args : {"", "frobnicate", "render", "render nosuch.json", "report --out x",
+                           "analyze --left a.png --out x"}) {
     const auto r = RunEcvgrasp(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_EQ(Lines(r.err), 1) << args << "\n" << r.err;
@@ -63,10 +63,10 @@ TEST(Cli, BadUsageIsExitTwoWithOneLine) {
 
 TEST(Cli, BadOverridesAreExitTwoNamingTheOption) {
   const fs::path out = testing::ScratchDir() / "out";
-  for (const char* set : {"render.spp=0", "render.spp=many", "render.nosuch=1", "nostage.x=1",
-                          "garbage"}) {
-    const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " + Quote(out) +
-                               " --set " + set);
+  for (const char* set :
+       {"render.spp=0", "render.spp=many", "render.nosuch=1", "nostage.x=1", "garbage"}) {
+    const auto r =
+        RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " + Quote(out) + " --set " + set);
     EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.err;
     EXPECT_EQ(Lines(r.err), 1) << r.err;
     const std::string name = std::string(set).substr(0, std::string(set).find('='));
@@ -79,13 +79,13 @@ TEST(Cli, RenderWritesTheOutputContractDeterministically) {
   const fs::path dir = testing::ScratchDir();
   const std::string scene = Quote(FirstDemoScene());
   for (const char* name : {"a", "b"}) {
-    const auto r = RunEcvgrasp("render " + scene + " --out " + Quote(dir / name) +
-                               " --set render.spp=1");
+    const auto r =
+        RunEcvgrasp("render " + scene + " --out " + Quote(dir / name) + " --set render.spp=1");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const fs::path a = dir / "a";
-  for (const char* f : {"left.png", "right.png", "calib.yml", "gt/depth.tiff", "gt/ids.png",
-                        "gt/normals.tiff"}) {
+  for (const char* f :
+       {"left.png", "right.png", "calib.yml", "gt/depth.tiff", "gt/ids.png", "gt/normals.tiff"}) {
     ASSERT_TRUE(fs::exists(a / f)) << f;
     EXPECT_EQ(Slurp(a / f), Slurp(dir / "b" / f)) << f << " differs between identical runs";
   }
@@ -140,8 +140,8 @@ TEST(Cli, MalformedScenesAreExitTwoNamingFileAndFieldWithNoOutput) {
 
 TEST(Cli, AnalyzeRejectsBadRealPairs) {
   const fs::path dir = testing::ScratchDir();
-  const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " +
-                             Quote(dir / "pair") + " --set render.spp=1");
+  const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " + Quote(dir / "pair") +
+                             " --set render.spp=1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path pair = dir / "pair";
   cv::Mat left = cv::imread((pair / "left.png").string());
