@@ -124,6 +124,9 @@ nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& r) {
   for (const auto& s : r.segments) {
     segments.push_back({{"position", Vec(s.position)},
                         {"direction", Vec(s.direction)},
+                        {"direction_stereo", Vec(s.direction_stereo)},
+                        {"position_left", {s.position_left.x(), s.position_left.y()}},
+                        {"orientation_left", s.orientation_left},
                         {"length", s.length},
                         {"disparity", s.disparity},
                         {"confidence", s.confidence},
