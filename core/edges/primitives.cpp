@@ -109,6 +109,79 @@ std::shared_ptr<const cv::Mat> FilterBank(int w, int h, double wavelength, doubl
   return filter;
 }
 
+// Pixel-locking correction of the 3-point log-amplitude peak fit. Across an axis-aligned edge
+// the fit sees the energy profile at exact pixel centres, and that profile is sharper than a
+// parabola in log: the fit pulls the estimate towards the pixel centre by up to ~0.1 px. The
+// same 1D model as StepAmplitude (a box-sampled step at a known sub-pixel position, filtered)
+// gives the fitted offset as a function of the true one; inverting that table corrects it.
+// Returns pairs (fitted offset, true offset), fitted offsets increasing.
+std::shared_ptr<const std::vector<std::pair<double, double>>> PeakFitTable(double wavelength,
+                                                                           double bandwidth) {
+  static std::mutex mutex;
+  static std::map<std::pair<double, double>,
+                  std::shared_ptr<const std::vector<std::pair<double, double>>>>
+      cache;
+  const auto key = std::make_pair(wavelength, bandwidth);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+  }
+  const int n = 1024;
+  std::vector<double> g(n), sign(n);
+  for (int x = 0; x < n; ++x) {
+    const double u = (x <= n / 2 ? x : x - n) / static_cast<double>(n);
+    g[x] = RadialFilter(std::abs(u), wavelength, bandwidth);
+    sign[x] = (x == 0 || x == n / 2) ? 0.0 : (u > 0 ? 1.0 : -1.0);
+  }
+  auto table = std::make_shared<std::vector<std::pair<double, double>>>();
+  for (int k = -50; k <= 50; ++k) {
+    const double s = k / 100.0;  // true offset of the step from pixel n / 2
+    const double x0 = n / 2 + s;
+    cv::Mat signal(1, n, CV_64F);
+    for (int x = 0; x < n; ++x) {
+      // Rising edge at x0, falling edge n / 2 away (periodic), pixel x covering [x-0.5, x+0.5).
+      const double rise = std::clamp(x + 0.5 - x0, 0.0, 1.0);
+      const double fall = std::clamp(x + 0.5 - (x0 - n / 2), 0.0, 1.0);
+      signal.at<double>(x) = rise + (1 - fall);
+    }
+    cv::Mat spectrum;
+    cv::dft(signal, spectrum, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
+    cv::Mat even_spec = spectrum.clone(), odd_spec = spectrum.clone();
+    for (int x = 0; x < n; ++x) {
+      const cv::Vec2d f = spectrum.at<cv::Vec2d>(x);
+      even_spec.at<cv::Vec2d>(x) = f * g[x];
+      odd_spec.at<cv::Vec2d>(x) = cv::Vec2d(-f[1], f[0]) * (sign[x] * g[x]);
+    }
+    cv::Mat even, odd;
+    cv::idft(even_spec, even, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT | cv::DFT_ROWS);
+    cv::idft(odd_spec, odd, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT | cv::DFT_ROWS);
+    auto log_amp = [&](int x) {
+      const double e = even.at<double>(x), o = odd.at<double>(x);
+      return 0.5 * std::log(e * e + o * o);
+    };
+    const int c = n / 2;  // the sample nearest the edge for |s| <= 0.5
+    const double lm = log_amp(c - 1), l0 = log_amp(c), lp = log_amp(c + 1);
+    const double denom = lm - 2 * l0 + lp;
+    const double t = denom < -1e-12 ? 0.5 * (lm - lp) / denom : 0.0;
+    table->emplace_back(t, s);
+  }
+  std::sort(table->begin(), table->end());
+  std::lock_guard<std::mutex> lock(mutex);
+  cache[key] = table;
+  return table;
+}
+
+// True offset for a fitted one by linear interpolation in the table.
+double CorrectPeakFit(const std::vector<std::pair<double, double>>& table, double t) {
+  if (t <= table.front().first) return table.front().second;
+  if (t >= table.back().first) return table.back().second;
+  const auto hi = std::lower_bound(table.begin(), table.end(), std::make_pair(t, -1e9));
+  const auto lo = hi - 1;
+  const double w = (t - lo->first) / std::max(1e-12, hi->first - lo->first);
+  return lo->second + w * (hi->second - lo->second);
+}
+
 float Bilinear(const cv::Mat& m, double x, double y) {
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
   const int xa = std::clamp(x0, 0, m.cols - 1), xb = std::clamp(x0 + 1, 0, m.cols - 1);
@@ -425,6 +498,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
                                              std::max(0.5, options.tensor_sigma * scale));
   const float a_min = static_cast<float>(options.i0d_amplitude);
   const float i1d_coherence = static_cast<float>(options.i1d_coherence);
+  const auto peak_table = PeakFitTable(wavelength, options.bandwidth);
 
   // Amplitude maxima across the edge (non-maximum suppression along the normal), with a
   // parabola through the log-amplitudes for the sub-pixel offset along the normal.
@@ -446,6 +520,11 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
         const double l0 = std::log(a0);
         const double denom = lm - 2 * l0 + lp;
         double t = denom < -1e-9 ? 0.5 * (lm - lp) / denom : 0.0;
+        // Off the axes the samples at +-n are bilinear blends across the edge, which smooth
+        // the profile and leave the fit nearly unbiased; within ~9 deg of an axis (minor
+        // normal component below 0.15) they are not, and the correction fades in.
+        const double oblique = std::min(1.0, std::min(std::abs(nx), std::abs(ny)) / 0.15);
+        t = (1 - oblique) * CorrectPeakFit(*peak_table, t) + oblique * t;
         t = std::clamp(t, -0.5, 0.5);
         per_row[y].push_back(Candidate{a0, static_cast<float>(x + t * nx),
                                        static_cast<float>(y + t * ny), x, y, gx[x], gy[x],

@@ -76,7 +76,8 @@ TEST_P(StepEdge, OrientationWithin2DegAndPositionWithinPoint2Px) {
   ASSERT_GE(primitives.size(), 15u);
   for (const auto& p : primitives) {
     EXPECT_LT(OrientationError(p.orientation, o) * 180 / kPi, 2.0) << p;
-    EXPECT_LT(std::abs(SignedDistance(p.position.x(), p.position.y(), centre, o)), 0.2) << p;
+    // Spec: 0.2 px; the placement does better (~0.03 px RMS), so hold it to 0.1 px.
+    EXPECT_LT(std::abs(SignedDistance(p.position.x(), p.position.y(), centre, o)), 0.1) << p;
     // Dark on the left (-n), bright on the right (+n): phase +pi/2, colours in that order.
     EXPECT_NEAR(std::abs(p.phase), kPi / 2, 0.25) << p;
     const bool dark_left = p.colour_left.x() < p.colour_right.x();
