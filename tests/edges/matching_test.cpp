@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/edges/primitives.h"
+#include "tests/edges/synthetic_image.h"
 
 namespace ecvgrasp {
 namespace {
@@ -16,26 +17,14 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kSize = 256;
 
 // Anti-aliased step: bright where the signed distance from the line through `c` with direction
-// angle `o` is positive; 16 x 16 samples per pixel.
+// angle `o` is positive; a slightly coloured grey.
 cv::Mat StepImage(const Eigen::Vector2d& c, double o) {
-  cv::Mat bgr(kSize, kSize, CV_8UC3);
-  constexpr int kSub = 16;
-  for (int r = 0; r < kSize; ++r) {
-    for (int col = 0; col < kSize; ++col) {
-      int bright = 0;
-      for (int j = 0; j < kSub; ++j) {
-        for (int i = 0; i < kSub; ++i) {
-          const double x = col - 0.5 + (i + 0.5) / kSub, y = r - 0.5 + (j + 0.5) / kSub;
-          if (-(x - c.x()) * std::sin(o) + (y - c.y()) * std::cos(o) > 0) ++bright;
-        }
-      }
-      const double g = 0.2 + 0.6 * bright / double(kSub * kSub);
-      bgr.at<cv::Vec3b>(r, col) = cv::Vec3b(static_cast<uchar>(std::lround(255 * g * 0.8)),
-                                            static_cast<uchar>(std::lround(255 * g)),
-                                            static_cast<uchar>(std::lround(255 * g * 0.6)));
-    }
-  }
-  return bgr;
+  return testing::RenderAntiAliased(
+      kSize,
+      [&](double x, double y) {
+        return -(x - c.x()) * std::sin(o) + (y - c.y()) * std::cos(o) > 0 ? 0.8 : 0.2;
+      },
+      {0.8, 1.0, 0.6});
 }
 
 StereoRig SmallRig() {

@@ -7,31 +7,17 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
+#include "tests/edges/synthetic_image.h"
+
 namespace ecvgrasp {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kSize = 200;
 
-// Anti-aliased grey image (16x16 samples per pixel): `inside(x, y)` gives the grey level at a
-// point; pixel (c, r) covers [c - 0.5, c + 0.5) x [r - 0.5, r + 0.5).
 template <class F>
 cv::Mat Render(F&& grey_at) {
-  cv::Mat bgr(kSize, kSize, CV_8UC3);
-  constexpr int kSub = 16;
-  for (int r = 0; r < kSize; ++r) {
-    for (int c = 0; c < kSize; ++c) {
-      double sum = 0;
-      for (int j = 0; j < kSub; ++j) {
-        for (int i = 0; i < kSub; ++i) {
-          sum += grey_at(c - 0.5 + (i + 0.5) / kSub, r - 0.5 + (j + 0.5) / kSub);
-        }
-      }
-      const auto v = static_cast<unsigned char>(std::lround(255.0 * sum / (kSub * kSub)));
-      bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(v, v, v);
-    }
-  }
-  return bgr;
+  return testing::RenderAntiAliased(kSize, grey_at);
 }
 
 PrimitiveOptions UnscaledOptions() {
