@@ -13,13 +13,47 @@ namespace {
 
 bool Has(const cv::FileStorage& fs, const char* key) { return !fs[key].empty(); }
 
+// A plain YAML list, flat ([1, 2, 3]) or nested by rows ([[1, 2], [3, 4]]), as many users
+// write by hand instead of OpenCV's !!opencv-matrix.
+cv::Mat ReadPlainList(const cv::FileNode& node, const std::filesystem::path& file, const char* key,
+                      int rows, int cols) {
+  std::vector<double> values;
+  int row_count = 0;
+  for (const cv::FileNode& item : node) {
+    if (item.isSeq()) {
+      ++row_count;
+      for (const cv::FileNode& v : item) {
+        if (!v.isReal() && !v.isInt())
+          throw InputError(file.string(), key, "list holds a non-number");
+        values.push_back(static_cast<double>(v));
+      }
+    } else if (item.isReal() || item.isInt()) {
+      values.push_back(static_cast<double>(item));
+    } else {
+      throw InputError(file.string(), key, "list holds a non-number");
+    }
+  }
+  if (values.empty()) return {};
+  const int n = static_cast<int>(values.size());
+  int r = rows > 0 ? rows : (row_count > 0 ? row_count : 1);
+  if (rows <= 0 && cols > 0) r = n / cols;
+  if (r <= 0 || n % r != 0)
+    throw InputError(file.string(), key, fmt::format("{} values do not fill {} rows", n, r));
+  return cv::Mat(values, true).reshape(1, r);
+}
+
 cv::Mat ReadMatrix(const cv::FileStorage& fs, const std::filesystem::path& file, const char* key,
                    int rows, int cols) {
   cv::Mat m;
-  try {
-    fs[key] >> m;
-  } catch (const cv::Exception&) {
-    throw InputError(file.string(), key, "not a matrix");
+  const cv::FileNode node = fs[key];
+  if (node.isSeq()) {
+    m = ReadPlainList(node, file, key, rows, cols);
+  } else {
+    try {
+      node >> m;
+    } catch (const cv::Exception&) {
+      throw InputError(file.string(), key, "not a matrix");
+    }
   }
   if (m.empty()) throw InputError(file.string(), key, "missing or not a matrix");
   if ((rows > 0 && m.rows != rows) || (cols > 0 && m.cols != cols)) {

@@ -68,6 +68,22 @@ TEST(Calibration, ReadsOpenCvStereoYamlAndNamesMissingFields) {
   EXPECT_EQ(c.image_size, cv::Size(640, 480));
   EXPECT_DOUBLE_EQ(c.T.at<double>(0), -0.12);
 
+  // Hand-written files often use plain YAML lists instead of !!opencv-matrix.
+  Write(dir / "plain.yml",
+        "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+        "M1: [[500, 0, 320], [0, 500, 240], [0, 0, 1]]\nM2: [500, 0, 320, 0, 500, 240, 0, 0, 1]\n"
+        "D1: [0.01, 0, 0, 0, 0]\nD2: [0, 0, 0, 0, 0]\nR: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
+        "T: [-0.12, 0, 0]\n");
+  const CalibrationFile p = ReadCalibration(dir / "plain.yml");
+  EXPECT_DOUBLE_EQ(p.M1.at<double>(1, 2), 240.0);
+  EXPECT_DOUBLE_EQ(p.M2.at<double>(0, 2), 320.0);
+  EXPECT_EQ(p.D1.total(), 5u);
+  EXPECT_DOUBLE_EQ(p.T.at<double>(0), -0.12);
+  Write(dir / "badlist.yml",
+        "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+        "K: [1, 2, 3, 4]\nbaseline: 0.1\n");
+  EXPECT_NE(ErrorOf([&] { ReadCalibration(dir / "badlist.yml"); }).find("K"), std::string::npos);
+
   Write(dir / "nodist.yml", head);
   const std::string e = ErrorOf([&] { ReadCalibration(dir / "nodist.yml"); });
   EXPECT_NE(e.find("nodist.yml"), std::string::npos) << e;
