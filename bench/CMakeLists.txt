@@ -1,23 +1,19 @@
 # SPDX-License-Identifier: MIT
-# Benchmarks (Google Benchmark). Run e.g. build/bench/render_bench --benchmark_repetitions=5.
+# Benchmarks (Google Benchmark), e.g. build/bench/render_bench --benchmark_repetitions=5.
+# Figures are reported in issue notes; nothing here is asserted by a test.
 add_library(ecv_bench_support INTERFACE)
 target_link_libraries(ecv_bench_support INTERFACE ecv_render_embree ecv_scene)
 target_compile_definitions(ecv_bench_support INTERFACE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(b render_bench edges_bench texture_bench scene_bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}.cpp)
-    add_executable(${b} ${b}.cpp)
-    target_compile_options(${b} PRIVATE ${ECVGRASP_WARNINGS})
-    target_link_libraries(${b} PRIVATE ecv_bench_support benchmark::benchmark)
-  endif()
-endforeach()
+# ecvgrasp_bench(<name> [DEPS ...]): <name>.cpp against the scene loader and the renderer.
+function(ecvgrasp_bench name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE ${ECVGRASP_WARNINGS})
+  target_link_libraries(${name} PRIVATE ecv_bench_support benchmark::benchmark ${ARG_DEPS})
+endfunction()
 
-# The texture benchmark also runs the texture branch.
-if(TARGET texture_bench)
-  target_link_libraries(texture_bench PRIVATE ecv_texture)
-endif()
-
-# The edge benchmark also runs the edge branch.
-if(TARGET edges_bench)
-  target_link_libraries(edges_bench PRIVATE ecv_edges)
-endif()
+ecvgrasp_bench(render_bench)
+ecvgrasp_bench(scene_bench)
+ecvgrasp_bench(edges_bench DEPS ecv_edges)      # edge branch vs StereoSGBM, same pair, same run
+ecvgrasp_bench(texture_bench DEPS ecv_texture)  # texture branch vs StereoSGBM, same run

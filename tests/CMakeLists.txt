@@ -13,7 +13,5 @@ endfunction()
 
 add_subdirectory(testing)
 foreach(dir common geometry io scene stereo edges texture render app browser)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -2,9 +2,5 @@
 # Report layers drawn over the left image: one library per branch (see layer.h).
 ecvgrasp_library(ecv_overlay_util SOURCES draw_util.cpp DEPS ecv_geometry ${OpenCV_LIBS})
 ecvgrasp_library(ecv_overlay_gt SOURCES gt_layers.cpp DEPS ecv_overlay_util ecv_io)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/edge_layers.cpp)
-  ecvgrasp_library(ecv_overlay_edges SOURCES edge_layers.cpp DEPS ecv_overlay_util ecv_edges)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/texture_layers.cpp)
-  ecvgrasp_library(ecv_overlay_texture SOURCES texture_layers.cpp DEPS ecv_overlay_util ecv_texture)
-endif()
+ecvgrasp_library(ecv_overlay_edges SOURCES edge_layers.cpp DEPS ecv_overlay_util ecv_edges)
+ecvgrasp_library(ecv_overlay_texture SOURCES texture_layers.cpp DEPS ecv_overlay_util ecv_texture)
