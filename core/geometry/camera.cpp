@@ -43,6 +43,12 @@ Eigen::Vector3d StereoRig::Triangulate(double u_left, double v, double disparity
   return camera.RayZ1(u_left, v) * z;
 }
 
+Eigen::Vector4d TablePlaneInCam(const Eigen::Isometry3d& world_from_cam) {
+  const Eigen::Isometry3d cam_from_world = world_from_cam.inverse();
+  const Eigen::Vector3d n = cam_from_world.linear() * Eigen::Vector3d::UnitZ();
+  return {n.x(), n.y(), n.z(), -n.dot(cam_from_world.translation())};
+}
+
 Eigen::Vector2d StereoRig::ProjectRight(const Eigen::Vector3d& p_in_cam) const {
   return camera.Project(p_in_cam - Eigen::Vector3d(baseline, 0, 0));
 }

@@ -51,4 +51,8 @@ struct StereoRig {
   Eigen::Vector2d ProjectRight(const Eigen::Vector3d& p_in_cam) const;
 };
 
+// The table top (the world plane z = 0, normal +z) in a camera frame: [n, d] with
+// n.p + d = 0, |n| = 1, n pointing up.
+Eigen::Vector4d TablePlaneInCam(const Eigen::Isometry3d& world_from_cam);
+
 }  // namespace ecvgrasp

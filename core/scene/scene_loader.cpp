@@ -327,10 +327,7 @@ void ParseCamera(const JsonNode& node, Scene& scene) {
   }
   const Eigen::Isometry3d world_from_cam = LookAt(position, look_at);
   scene.rig.world_from_cam = world_from_cam;
-  // The table top z = 0 (normal +z, towards the camera side) in the left camera frame.
-  const Eigen::Isometry3d cam_from_world = world_from_cam.inverse();
-  scene.rig.table_plane_in_cam = PlaneFromPointNormal(
-      cam_from_world * Eigen::Vector3d::Zero(), cam_from_world.linear() * Eigen::Vector3d::UnitZ());
+  scene.rig.table_plane_in_cam = TablePlaneInCam(world_from_cam);
   if (auto noise = node.Find("noise")) {
     noise->AllowOnly({"sigma", "shot_gain"});
     scene.noise.sigma = noise->At("sigma").NonNegative();

@@ -689,13 +689,7 @@ StereoFrame RenderStereo(const Scene& scene, const RenderOptions& options) {
   });
 
   frame.rig = scene.rig;
-  // The table top is the world plane z = 0 with normal +z; in the left camera frame
-  // n_cam = R_cam_from_world * e_z, and the plane passes through the world origin.
-  const Eigen::Isometry3d cam_from_world = scene.rig.world_from_cam->inverse();
-  const Eigen::Vector3d n_cam = cam_from_world.linear() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d origin_in_cam = cam_from_world.translation();
-  frame.rig.table_plane_in_cam =
-      Eigen::Vector4d(n_cam.x(), n_cam.y(), n_cam.z(), -n_cam.dot(origin_in_cam));
+  frame.rig.table_plane_in_cam = TablePlaneInCam(*scene.rig.world_from_cam);
   return frame;
 }
 

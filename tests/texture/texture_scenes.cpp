@@ -8,6 +8,7 @@
 
 #include "core/geometry/pose.h"
 #include "render/embree/stereo_renderer.h"
+#include "tests/render/render_test_scenes.h"
 
 namespace ecvgrasp::testing {
 
@@ -140,19 +141,8 @@ Eigen::Isometry3d Place(double x, double y, double z, double yaw) {
 
 StereoRig TextureTestRig(int width, int height, const Eigen::Vector3d& eye,
                          const Eigen::Vector3d& target) {
-  StereoRig rig;
-  const double s = width / 1280.0;
-  rig.camera.width = width;
-  rig.camera.height = height;
-  rig.camera.fx = rig.camera.fy = 1100 * s;
-  rig.camera.cx = (width - 1) / 2.0;
-  rig.camera.cy = (height - 1) / 2.0;
-  rig.baseline = 0.12;
-  rig.world_from_cam = LookAt(eye, target);
-  const Eigen::Isometry3d cam_from_world = rig.world_from_cam->inverse();
-  const Eigen::Vector3d n = cam_from_world.linear() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d p = cam_from_world * Eigen::Vector3d::Zero();
-  rig.table_plane_in_cam = Eigen::Vector4d(n.x(), n.y(), n.z(), -n.dot(p));
+  StereoRig rig = MakeRig(width, height, eye, target);
+  rig.table_plane_in_cam = TablePlaneInCam(*rig.world_from_cam);
   return rig;
 }
 
