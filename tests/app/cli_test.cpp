@@ -209,3 +209,35 @@ TEST(Cli, ReportEscapesSceneStrings) {
 
 }  // namespace
 }  // namespace ecvgrasp
+
+namespace ecvgrasp {
+namespace {
+
+TEST(Cli, AnalyzeWritesEveryHierarchyKeyDeterministicallyAndHonoursSet) {
+  const fs::path dir = testing::ScratchDir();
+  const std::string scene = Quote(FirstDemoScene());
+  for (const char* name : {"a", "b"}) {
+    const auto r =
+        RunEcvgrasp("analyze " + scene + " --out " + Quote(dir / name) + " --set render.spp=1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string a = Slurp(dir / "a" / "hierarchy.json");
+  EXPECT_EQ(a, Slurp(dir / "b" / "hierarchy.json")) << "hierarchy.json differs between runs";
+  const nlohmann::json h = nlohmann::json::parse(a);
+  for (const char* key : {"primitives2d", "segments3d", "contours", "contour_pairs", "texlets",
+                          "surflings", "surfaces"}) {
+    ASSERT_TRUE(h.contains(key)) << key;
+    EXPECT_FALSE(h[key].empty()) << key;
+  }
+  // A coarser hex grid gives fewer texlets: --set reaches the texture branch.
+  const auto r = RunEcvgrasp("analyze " + scene + " --out " + Quote(dir / "c") +
+                             " --set render.spp=1 --set texlets.cell_radius=9");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json c = nlohmann::json::parse(Slurp(dir / "c" / "hierarchy.json"));
+  EXPECT_LT(c["texlets"].size(), h["texlets"].size() * 0.7);
+  const nlohmann::json options = nlohmann::json::parse(Slurp(dir / "c" / "options.json"));
+  EXPECT_DOUBLE_EQ(options["texlets"]["cell_radius"].get<double>(), 9.0);
+}
+
+}  // namespace
+}  // namespace ecvgrasp
