@@ -100,13 +100,55 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
   spdlog::info("wrote {}", (staged.final_path() / "hierarchy.json").string());
 }
 
-fs::path RunReport(const std::vector<fs::path>& scene_files, const fs::path& out,
+namespace {
+
+// One page of a report: a scene (rendered first) or a real pair given on the command line.
+struct ReportItem {
+  std::string name, category, file;
+  int seed = 0;
+  std::vector<ReportObjectRow> objects;
+  std::optional<Scene> scene;  // rendered when set
+  StereoFrame pair;            // the real pair otherwise
+};
+
+ReportItem ItemFromScene(Scene scene) {
+  ReportItem item;
+  item.name = scene.name;
+  item.category = scene.category;
+  item.file = scene.file.string();
+  item.seed = scene.seed;
+  for (const SceneObject& o : scene.objects)
+    item.objects.push_back({o.name, o.model_file.string()});
+  item.scene = std::move(scene);
+  return item;
+}
+
+ReportItem ItemFromPair(const AnalyzeInput& input) {
+  ReportItem item;
+  // "left" alone says little; the folder usually names the capture.
+  const std::string folder = input.left.parent_path().filename().string();
+  item.name =
+      folder.empty() ? input.left.stem().string() : folder + "-" + input.left.stem().string();
+  item.category = "real pair";
+  item.file = input.left.string();
+  item.pair = LoadStereoPair(input.left, input.right, input.calib);
+  return item;
+}
+
+}  // namespace
+
+fs::path RunReport(const std::vector<fs::path>& scene_files,
+                   const std::optional<AnalyzeInput>& pair, const fs::path& out,
                    const CommonArgs& common, const std::string& title) {
   const PipelineOptions options = MakePipelineOptions(common.set);
-  if (scene_files.empty()) throw InputError("report", "SCENE", "at least one scene file is needed");
-  // Validate every scene before any work, so bad input leaves nothing behind.
-  std::vector<Scene> scenes;
-  for (const fs::path& f : scene_files) scenes.push_back(LoadSceneWithSeed(f, common));
+  if (scene_files.empty() && !pair) {
+    throw InputError("report", "SCENE", "give scene files or a pair (--left, --right, --calib)");
+  }
+  // Read and check every input before any work, so bad input leaves nothing behind.
+  std::vector<ReportItem> items;
+  for (const fs::path& f : scene_files)
+    items.push_back(ItemFromScene(LoadSceneWithSeed(f, common)));
+  if (pair) items.push_back(ItemFromPair(*pair));
 
   StagedOutputDir staged(out);
   IndexInput index;
@@ -115,29 +157,31 @@ fs::path RunReport(const std::vector<fs::path>& scene_files, const fs::path& out
   index.overrides = JoinOverrides(common.set);
   index.seed = common.seed ? std::to_string(*common.seed) : "each scene's own (see its page)";
   std::set<std::string> taken = {"assets"};
-  for (size_t i = 0; i < scenes.size(); ++i) {
-    const Scene& scene = scenes[i];
+  for (size_t i = 0; i < items.size(); ++i) {
+    ReportItem& item = items[i];
     const auto t0 = std::chrono::steady_clock::now();
-    spdlog::info("[{}/{}] {}: rendering", i + 1, scenes.size(), scene.name);
-    const StereoFrame frame = RenderStereo(scene, options.render);
-    const double render_s = SecondsSince(t0);
-    spdlog::info("[{}/{}] {}: analysing", i + 1, scenes.size(), scene.name);
+    ScenePageInput page;
+    StereoFrame frame;
+    if (item.scene) {
+      spdlog::info("[{}/{}] {}: rendering", i + 1, items.size(), item.name);
+      frame = RenderStereo(*item.scene, options.render);
+      page.summary.push_back({"render time (s)", fmt::format("{:.2f}", SecondsSince(t0))});
+    } else {
+      frame = std::move(item.pair);
+    }
+    spdlog::info("[{}/{}] {}: analysing", i + 1, items.size(), item.name);
     AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/true);
 
-    const std::string slug = Slug(scene.name, taken);
+    const std::string slug = Slug(item.name, taken);
     const fs::path dir = staged.path() / "scenes" / slug;
     fs::create_directories(dir);
-    ScenePageInput page;
-    page.name = scene.name;
-    page.category = scene.category;
-    page.file = scene.file.string();
-    page.seed = scene.seed;
-    for (const SceneObject& o : scene.objects) {
-      page.objects.push_back({o.name, o.model_file.string()});
-    }
+    page.name = item.name;
+    page.category = item.category;
+    page.file = item.file;
+    page.seed = item.seed;
+    page.objects = item.objects;
     page.frame = &frame;
     page.layers = std::move(result.layers);
-    page.summary.push_back({"render time (s)", fmt::format("{:.2f}", render_s)});
     for (auto& s : result.summary) page.summary.push_back(std::move(s));
     page.hierarchy = std::move(result.hierarchy);
     page.options = PipelineOptionsToJson(options);
@@ -148,12 +192,12 @@ fs::path RunReport(const std::vector<fs::path>& scene_files, const fs::path& out
     WritePng(dir / "thumb.png", thumb);
 
     IndexRow row;
-    row.name = scene.name;
-    row.category = scene.category;
-    row.file = scene.file.string();
+    row.name = item.name;
+    row.category = item.category;
+    row.file = item.file;
     row.page = "scenes/" + slug + "/index.html";
     row.thumb = "scenes/" + slug + "/thumb.png";
-    row.objects = static_cast<int>(scene.objects.size());
+    row.objects = static_cast<int>(item.objects.size());
     if (index.count_columns.empty()) {
       for (const auto& [name, value] : result.headline_counts) index.count_columns.push_back(name);
     }
@@ -178,7 +222,7 @@ fs::path RunDemo(const fs::path& out, const CommonArgs& common) {
                      "no demo scenes found (set ECVGRASP_SCENES to the scenes/ folder)");
   }
   std::sort(files.begin(), files.end());
-  return RunReport(files, out, common, "ecvgrasp demo suite");
+  return RunReport(files, std::nullopt, out, common, "ecvgrasp demo suite");
 }
 
 }  // namespace ecvgrasp

@@ -25,8 +25,9 @@ void RunRender(const std::filesystem::path& scene, const std::filesystem::path& 
                const CommonArgs& common);
 void RunAnalyze(const AnalyzeInput& input, const std::filesystem::path& out,
                 const CommonArgs& common);
-// Returns the path of the written index.html.
+// Scene files and/or one real pair, one page each. Returns the path of the written index.html.
 std::filesystem::path RunReport(const std::vector<std::filesystem::path>& scenes,
+                                const std::optional<AnalyzeInput>& pair,
                                 const std::filesystem::path& out, const CommonArgs& common,
                                 const std::string& title);
 // The embedded default suite (scenes/demo/*.json). Returns the path of index.html.

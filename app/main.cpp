@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "app/commands.h"
 #include "app/version.h"
@@ -24,6 +25,22 @@ void AddCommon(CLI::App* cmd, ecvgrasp::CommonArgs& common) {
 int Fail(int code, const std::string& message) {
   std::fprintf(stderr, "ecvgrasp: error: %s\n", message.c_str());
   return code;
+}
+
+// --left/--right/--calib: all three or none; throws InputError naming the missing one.
+std::optional<ecvgrasp::AnalyzeInput> PairArgs(const std::string& command,
+                                               const std::filesystem::path& left,
+                                               const std::filesystem::path& right,
+                                               const std::filesystem::path& calib) {
+  if (left.empty() && right.empty() && calib.empty()) return std::nullopt;
+  for (const auto& [name, value] :
+       {std::pair{"--left", &left}, {"--right", &right}, {"--calib", &calib}}) {
+    if (value->empty()) {
+      throw ecvgrasp::InputError(command, name,
+                                 "missing (a real pair needs --left, --right and --calib)");
+    }
+  }
+  return ecvgrasp::AnalyzeInput{{}, left, right, calib};
 }
 
 }  // namespace
@@ -72,7 +89,10 @@ int main(int argc, char** argv) {
       "report",
       "Run the whole pipeline on scenes and write static HTML: index.html plus one page\n"
       "per scene (opens from disk, no network)");
-  report->add_option("SCENE", scenes, "Scene files")->required();
+  report->add_option("SCENE", scenes, "Scene files");
+  report->add_option("--left", left, "Left image of a real pair (adds a page for it)");
+  report->add_option("--right", right, "Right image of the real pair");
+  report->add_option("--calib", calib, "Calibration of the real pair");
   report->add_option("--out", out, "Output folder")->required();
   report->add_option("--title", title, "Title of the index page");
   AddCommon(report, common);
@@ -100,20 +120,14 @@ int main(int argc, char** argv) {
     if (render->parsed()) {
       ecvgrasp::RunRender(scene, out, common);
     } else if (analyze->parsed()) {
-      const bool pair = !left.empty() || !right.empty() || !calib.empty();
-      if (pair == !scene.empty()) {
+      const auto pair = PairArgs("analyze", left, right, calib);
+      if (pair.has_value() == !scene.empty()) {
         return Fail(2, "analyze: give either SCENE or all of --left, --right and --calib");
       }
-      if (pair && (left.empty() || right.empty() || calib.empty())) {
-        return Fail(2, std::string("analyze: ") +
-                           (left.empty()    ? "--left"
-                            : right.empty() ? "--right"
-                                            : "--calib") +
-                           " is missing (a real pair needs --left, --right and --calib)");
-      }
-      ecvgrasp::RunAnalyze({scene, left, right, calib}, out, common);
+      ecvgrasp::RunAnalyze(pair ? *pair : ecvgrasp::AnalyzeInput{scene, {}, {}, {}}, out, common);
     } else if (report->parsed()) {
-      const fs::path index = ecvgrasp::RunReport(scenes, out, common, title);
+      const auto pair = PairArgs("report", left, right, calib);
+      const fs::path index = ecvgrasp::RunReport(scenes, pair, out, common, title);
       std::cout << index.string() << "\n";
     } else if (demo->parsed()) {
       const fs::path index = ecvgrasp::RunDemo(out, common);

@@ -241,3 +241,28 @@ TEST(Cli, AnalyzeWritesEveryHierarchyKeyDeterministicallyAndHonoursSet) {
 
 }  // namespace
 }  // namespace ecvgrasp
+
+namespace ecvgrasp {
+namespace {
+
+TEST(Cli, ReportOfARealPairHasEveryBranchLayerAndNoGroundTruth) {
+  const fs::path dir = testing::ScratchDir();
+  const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " +
+                             Quote(dir / "capture") + " --set render.spp=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path pair = dir / "capture";
+  const auto rep = RunEcvgrasp("report --left " + Quote(pair / "left.png") + " --right " +
+                               Quote(pair / "right.png") + " --calib " + Quote(pair / "calib.yml") +
+                               " --out " + Quote(dir / "report"));
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const fs::path page_dir = dir / "report" / "scenes" / "capture-left";
+  ASSERT_TRUE(fs::exists(page_dir / "index.html"));
+  EXPECT_FALSE(fs::exists(page_dir / "layers" / "gt-depth.png"));
+  for (const char* layer : {"edges-contours", "texture-surfaces", "texture-disparity"}) {
+    EXPECT_TRUE(fs::exists(page_dir / "layers" / (std::string(layer) + ".png"))) << layer;
+  }
+  EXPECT_NE(Slurp(dir / "report" / "index.html").find("real pair"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ecvgrasp
