@@ -111,6 +111,10 @@ void ContourOptions::Check() const {
     fail("max_direction_change", "must be in (0, 90] deg");
   }
   if (!(max_colour_distance > 0)) fail("max_colour_distance", "must be > 0");
+  if (!(max_gap_distance >= 0 && max_gap_distance <= 20)) {
+    fail("max_gap_distance", "must be in [0, 20] segment lengths");
+  }
+  if (!(max_gap_angle > 0 && max_gap_angle <= 90)) fail("max_gap_angle", "must be in (0, 90] deg");
   if (min_segments < 2) fail("min_segments", "must be >= 2");
   if (!(polyline_tolerance > 0)) fail("polyline_tolerance", "must be > 0");
 }
@@ -143,6 +147,7 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
   }
   const double max_angle = options.max_link_angle * kDeg;
   const double max_turn = options.max_direction_change * kDeg;
+  const double max_gap_angle = options.max_gap_angle * kDeg;
 
   // Candidate links between segment ends: end 1 lies ahead along a segment's tangent, end 0
   // behind. Collinearity and co-circularity are judged in the left image, where orientations
@@ -153,7 +158,8 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
     int i, end_i, j, end_j;
   };
   std::vector<Candidate> links;
-  const Grid grid(segments, options.max_link_distance * max_len);
+  const Grid grid(segments,
+                  std::max(options.max_link_distance, options.max_gap_distance) * max_len);
   for (int i = 0; i < n; ++i) {
     const LineSegment3D& a = segments[i];
     const Eigen::Vector2d ta(std::cos(a.orientation_left), std::sin(a.orientation_left));
@@ -161,8 +167,10 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
       if (j <= i) return;  // each pair once
       const LineSegment3D& b = segments[j];
       const double radius = options.max_link_distance * std::max(a.length, b.length);
+      const double gap_radius = options.max_gap_distance * std::max(a.length, b.length);
       const double dist = (b.position - a.position).norm();
-      if (dist > radius || dist < 1e-9) return;
+      if (dist > std::max(radius, gap_radius) || dist < 1e-9) return;
+      const bool gap = dist > radius;
       const Eigen::Vector2d v2 = b.position_left - a.position_left;
       const double d2 = v2.norm();
       if (d2 < 1e-6) return;
@@ -170,17 +178,21 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
       const Eigen::Vector2d tb(std::cos(b.orientation_left), std::sin(b.orientation_left));
       const double ai = std::acos(std::clamp(std::abs(ta.dot(u2)), 0.0, 1.0));
       const double aj = std::acos(std::clamp(std::abs(tb.dot(u2)), 0.0, 1.0));
-      if (ai > max_angle || aj > max_angle) return;
+      // Across a gap (samples lost where print or a corner touches the edge) only a nearly
+      // straight continuation links.
+      const double angle_limit = gap ? max_gap_angle : max_angle;
+      if (ai > angle_limit || aj > angle_limit) return;
       const double turn = std::acos(std::clamp(std::abs(ta.dot(tb)), 0.0, 1.0));
-      if (turn > max_turn) return;
+      if (turn > (gap ? max_gap_angle : max_turn)) return;
       // Colours on corresponding sides; with opposite tangents the sides swap.
       const bool same = ta.dot(tb) >= 0;
       const double el = (lab_l[i] - (same ? lab_l[j] : lab_r[j])).norm();
       const double er = (lab_r[i] - (same ? lab_r[j] : lab_l[j])).norm();
       const double e = std::min(el, er);
       if (e > options.max_colour_distance) return;
+      // Gap links rank after every ordinary link, so they only join ends left free.
       const double score = dist / radius + ai / max_angle + aj / max_angle + 0.5 * turn / max_turn +
-                           e / options.max_colour_distance;
+                           e / options.max_colour_distance + (gap ? 100.0 : 0.0);
       links.push_back(Candidate{score, i, v2.dot(ta) > 0 ? 1 : 0, j, -v2.dot(tb) > 0 ? 1 : 0});
     });
   }

@@ -47,6 +47,8 @@ struct ContourOptions {
   double max_link_angle = 20.0;        // deg: between each 2D tangent and the connecting vector
   double max_direction_change = 30.0;  // deg: between the two 2D tangents
   double max_colour_distance = 25.0;   // Delta E: on the better-matching side
+  double max_gap_distance = 8.0;       // segment lengths: farther links (up to this) bridge gaps
+  double max_gap_angle = 6.0;          // deg: ... only when this straight (angles and turn)
   int min_segments = 4;                // shorter chains are not contours
   double polyline_tolerance = 0.3;     // segment lengths: Douglas-Peucker tolerance
   int refine_half_window = 3;          // segments: contour neighbours on each side whose
@@ -58,6 +60,8 @@ struct ContourOptions {
     v("max_link_angle", max_link_angle, "deg: direction vs connecting vector");
     v("max_direction_change", max_direction_change, "deg: between linked directions");
     v("max_colour_distance", max_colour_distance, "Delta E: side colour similarity");
+    v("max_gap_distance", max_gap_distance, "segment lengths: straight links across gaps");
+    v("max_gap_angle", max_gap_angle, "deg: angle limit of the gap links");
     v("min_segments", min_segments, "segments: minimum contour size");
     v("polyline_tolerance", polyline_tolerance, "segment lengths: polyline tolerance");
     v("refine_half_window", refine_half_window, "segments: direction refinement half window");

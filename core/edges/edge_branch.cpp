@@ -158,7 +158,8 @@ nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& r) {
                      {"b", p.b.value},
                      {"coplanarity_angle_deg", p.coplanarity_angle * 180 / kPi},
                      {"colour_distance", p.colour_distance},
-                     {"normal", Vec(p.normal)}});
+                     {"normal", Vec(p.normal)},
+                     {"on_table", p.on_table}});
   }
   return {{"primitives2d", {{"left", left}, {"right", right}}},
           {"segments3d", segments},

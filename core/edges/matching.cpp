@@ -154,12 +154,19 @@ Best FindBest(const Feature& f, bool f_is_left, const std::vector<Feature>& othe
   return best;
 }
 
+// |sin| of a segment's left-image angle to the epipolar lines.
+double SinToEpipolar(const LineSegment3D& s) { return std::abs(std::sin(s.orientation_left)); }
+
+// The support tolerance widens by 1 / sin of the angle to the epipolar lines, up to this factor
+// (1 / sin 17 deg): vertical-ish edges, like most wood grain, keep the tight tolerance.
+constexpr double kMaxStretch = 3.4;
+
 // Neighbourhood support: a correct match on a surface or along an edge has neighbours (in the
 // left image) whose disparities agree up to the disparity gradient of a slanted surface; a
 // wrong match on repetitive texture (wood grain, stripes) has a disparity its neighbours do not
 // share. Keeps the segments with at least `min_support` such neighbours.
 std::vector<LineSegment3D> KeepSupported(std::vector<LineSegment3D> segments,
-                                         const MatchingOptions& o, double spacing) {
+                                         const MatchingOptions& o, double spacing, double min_sin) {
   const double radius = o.support_radius * spacing;
   const double cell = std::max(1.0, radius);
   std::unordered_map<long long, std::vector<int>> grid;
@@ -183,7 +190,13 @@ std::vector<LineSegment3D> KeepSupported(std::vector<LineSegment3D> segments,
           const LineSegment3D& t = segments[j];
           const double dist = (t.position_left - p).norm();
           if (dist > radius || dist < 1e-9) continue;
-          if (std::abs(t.disparity - s.disparity) <= o.lr_tolerance + o.support_gradient * dist) {
+          // A position error dp across an edge at angle a to the epipolar lines moves its
+          // disparity by dp / sin a: near-horizontal edges (box tops seen from above) agree
+          // with their neighbours only within that wider band.
+          const double stretch =
+              1 / std::max(min_sin, std::min(SinToEpipolar(s), SinToEpipolar(t)));
+          if (std::abs(t.disparity - s.disparity) <=
+              (o.lr_tolerance + o.support_gradient * dist) * std::min(stretch, kMaxStretch)) {
             ++support;
           }
         }
@@ -325,7 +338,8 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
     if (s.confidence < options.min_confidence) continue;
     out.push_back(s);
   }
-  return options.min_support > 0 ? KeepSupported(std::move(out), options, spacing_hint) : out;
+  return options.min_support > 0 ? KeepSupported(std::move(out), options, spacing_hint, min_sin)
+                                 : out;
 }
 
 }  // namespace ecvgrasp

@@ -222,6 +222,7 @@ struct Candidate {
   int px, py;    // pixel it was found at
   float nx, ny;  // unit normal of the structure tensor at the pixel (sign arbitrary)
   bool i1d = false;
+  float priority = 0;  // placement order (see ExtractPrimitives)
 };
 
 // Orientation from a total-least-squares line through the sub-pixel edge points (the
@@ -321,6 +322,9 @@ void PrimitiveOptions::Check() const {
   if (!(i0d_amplitude > 0 && i0d_amplitude < 1)) fail("i0d_amplitude", "must be in (0, 1)");
   if (!(i1d_coherence >= 0 && i1d_coherence <= 1)) fail("i1d_coherence", "must be in [0, 1]");
   if (!(spacing >= 1 && spacing <= 100)) fail("spacing", "must be in [1, 100] px");
+  if (!(parallel_offset > 0 && parallel_offset <= spacing)) {
+    fail("parallel_offset", "must be in (0, spacing] px");
+  }
   if (!(length > 0 && length <= 100)) fail("length", "must be in (0, 100] px");
   if (!(colour_offset > 0 && colour_offset <= 30)) fail("colour_offset", "must be in (0, 30] px");
   if (!(border >= 0 && border <= 200)) fail("border", "must be in [0, 200] px");
@@ -543,23 +547,64 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
   std::vector<Candidate> candidates;
   candidates.reserve(total);
   for (auto& row : per_row) candidates.insert(candidates.end(), row.begin(), row.end());
-  // i1D points first, each group by decreasing amplitude: an i2D point (a corner, or an edge
+  // Placement priority: contrast (saturating at full_confidence_amplitude, so a printed letter
+  // does not outrank an object outline just by being black on white) times straightness, the
+  // fraction of the pixels along the candidate's tangent within line_fit_radius that are
+  // edge points of the same orientation. Long straight edges (outlines, creases) then keep
+  // their samples where short strokes of print or grain cross or touch them.
+  const float a_full = static_cast<float>(options.full_confidence_amplitude);
+  const int reach = std::max(2, static_cast<int>(std::lround(line_fit_radius)));
+  cv::parallel_for_(cv::Range(0, static_cast<int>(candidates.size())), [&](const cv::Range& r) {
+    for (int k = r.start; k < r.end; ++k) {
+      Candidate& c = candidates[k];
+      // The edge point near a pixel: at it, or at a neighbour across the edge.
+      auto same_edge_at = [&](double fx, double fy) {
+        for (int across = 0; across <= 2; ++across) {
+          const double o = across == 0 ? 0.0 : (across == 1 ? 1.0 : -1.0);
+          const int x = static_cast<int>(std::lround(fx + o * c.nx));
+          const int y = static_cast<int>(std::lround(fy + o * c.ny));
+          if (x < 0 || y < 0 || x >= cand_index.cols || y >= cand_index.rows) continue;
+          const int idx = cand_index.at<int>(y, x);
+          if (idx == 0) continue;
+          const Candidate& q = per_row[y][idx - 1];
+          if (std::abs(q.nx * c.nx + q.ny * c.ny) > 0.94f) return true;  // within ~20 deg
+        }
+        return false;
+      };
+      int hits = 0;
+      for (int side = -1; side <= 1; side += 2) {
+        for (int step = 1; step <= reach; ++step) {
+          hits += same_edge_at(c.x - side * step * c.ny, c.y + side * step * c.nx);
+        }
+      }
+      const float straightness = hits / (2.0f * reach);
+      c.priority = std::min(c.amplitude, a_full) * (0.25f + straightness) + 1e-3f * c.amplitude;
+    }
+  });
+  // i1D points first, each group by decreasing priority: an i2D point (a corner, or an edge
   // point whose coherence noise pulled below the threshold) never blocks the edge-like
   // sampling next to it, which is what stereo matching and contours use.
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) {
                      if (a.i1d != b.i1d) return a.i1d;
-                     return a.amplitude > b.amplitude;
+                     return a.priority > b.priority;
                    });
 
   // Greedy by amplitude on a flat grid of cells spacing / sqrt(2) wide: a cell holds at most
-  // one accepted primitive, and every one closer than `spacing` lies within two cells.
+  // one accepted primitive, and every one closer than `spacing` lies within two cells. The
+  // spacing applies along an edge: a parallel edge farther across than `parallel_offset` (a
+  // printed stripe along a box's outline, a plank gap's two sides) is a different edge and
+  // keeps its own samples instead of losing them to the stronger one next to it.
   const double cell = spacing / std::sqrt(2.0);
   const int gw = static_cast<int>(std::ceil(bgr.cols / cell)) + 1;
   const int gh = static_cast<int>(std::ceil(bgr.rows / cell)) + 1;
   const float kEmpty = std::numeric_limits<float>::quiet_NaN();
-  std::vector<Eigen::Vector2f> grid(static_cast<size_t>(gw) * gh, Eigen::Vector2f(kEmpty, kEmpty));
+  struct Taken {
+    float x, y, nx, ny;  // position and unit normal (sign arbitrary)
+  };
+  std::vector<Taken> grid(static_cast<size_t>(gw) * gh, Taken{kEmpty, kEmpty, 0, 0});
   const float spacing2 = static_cast<float>(spacing * spacing);
+  const float parallel_offset = static_cast<float>(options.parallel_offset * scale);
   const cv::Mat rgb = LinearRgbFromBgr(bgr);
   std::vector<EdgePrimitive2D> out;
   for (const Candidate& c : candidates) {
@@ -568,18 +613,24 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
     const int gx = static_cast<int>(c.x / cell), gy = static_cast<int>(c.y / cell);
     bool free = true;
     for (int cy = std::max(0, gy - 2); cy <= std::min(gh - 1, gy + 2) && free; ++cy) {
-      const Eigen::Vector2f* row = &grid[static_cast<size_t>(cy) * gw];
+      const Taken* row = &grid[static_cast<size_t>(cy) * gw];
       for (int cx = std::max(0, gx - 2); cx <= std::min(gw - 1, gx + 2); ++cx) {
-        const Eigen::Vector2f& q = row[cx];
+        const Taken& q = row[cx];
+        const float dx = c.x - q.x, dy = c.y - q.y;
         // NaN compares false: empty cells never block.
-        if ((q.x() - c.x) * (q.x() - c.x) + (q.y() - c.y) * (q.y() - c.y) < spacing2) {
-          free = false;
-          break;
-        }
+        if (!(dx * dx + dy * dy < spacing2)) continue;
+        // Parallel (within ~25 deg) and offset across: a separate edge, unless both are i2D.
+        const bool parallel = std::abs(c.nx * q.nx + c.ny * q.ny) > 0.9f;
+        if (c.i1d && parallel && std::abs(dx * q.nx + dy * q.ny) >= parallel_offset) continue;
+        free = false;
+        break;
       }
     }
     if (!free) continue;
-    grid[static_cast<size_t>(gy) * gw + gx] = Eigen::Vector2f(c.x, c.y);
+    Taken& slot = grid[static_cast<size_t>(gy) * gw + gx];
+    // A cell may already hold a parallel neighbour: keep the stronger (first) one as the
+    // blocker for later candidates, the new primitive still counts as placed.
+    if (std::isnan(slot.x)) slot = Taken{c.x, c.y, c.nx, c.ny};
 
     EdgePrimitive2D p;
     p.position = Eigen::Vector2d(c.x, c.y);

@@ -53,6 +53,9 @@ struct PrimitiveOptions {
   double i0d_amplitude = 0.03;    // step contrast: below it a pixel is homogeneous (i0D)
   double i1d_coherence = 0.75;    // [0,1]: coherence above it is edge-like (i1D), else i2D
   double spacing = 6.0;           // px at reference width: minimum distance between primitives
+                                  // along an edge
+  double parallel_offset = 4.0;   // px at reference width: parallel edges farther apart across
+                                  // than this are sampled separately (spacing does not apply)
   double length = 7.0;            // px at reference width: length of a primitive's segment
   double colour_offset = 3.0;     // px at reference width: colour samples beside the edge
   double border = 6.0;            // px at reference width: no primitives closer to the border
@@ -70,6 +73,8 @@ struct PrimitiveOptions {
     v("i0d_amplitude", i0d_amplitude, "step contrast in [0,1]: i0D below it");
     v("i1d_coherence", i1d_coherence, "coherence in [0,1]: i1D above it, else i2D");
     v("spacing", spacing, "px at reference width: minimum distance between primitives");
+    v("parallel_offset", parallel_offset,
+      "px at reference width: parallel edges this far apart across are sampled separately");
     v("length", length, "px at reference width: segment length of a primitive");
     v("colour_offset", colour_offset, "px at reference width: colour sample offset from edge");
     v("border", border, "px at reference width: margin without primitives");

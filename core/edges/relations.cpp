@@ -32,15 +32,15 @@ Eigen::Vector3f FacingColour(const Contour& c, const Eigen::Vector3d& towards,
 
 bool ContourPair::operator==(const ContourPair& o) const {
   return a == o.a && b == o.b && coplanarity_angle == o.coplanarity_angle &&
-         colour_distance == o.colour_distance && normal == o.normal;
+         colour_distance == o.colour_distance && normal == o.normal && on_table == o.on_table;
 }
 
 std::ostream& operator<<(std::ostream& os, const ContourPair& p) {
   return os << fmt::format(
              "ContourPair{{{} and {}: coplanarity {:.2f} deg, colour distance {:.1f}, normal "
-             "({:.3f}, {:.3f}, {:.3f})}}",
+             "({:.3f}, {:.3f}, {:.3f}){}}}",
              p.a.value, p.b.value, p.coplanarity_angle / kDeg, p.colour_distance, p.normal.x(),
-             p.normal.y(), p.normal.z());
+             p.normal.y(), p.normal.z(), p.on_table ? ", on the table" : "");
 }
 
 void RelationOptions::Check() const {
@@ -56,6 +56,7 @@ void RelationOptions::Check() const {
   if (!(max_colour_distance > 0)) fail("max_colour_distance", "must be > 0");
   if (!(min_distance >= 0)) fail("min_distance", "must be >= 0 m");
   if (!(max_distance > min_distance)) fail("max_distance", "must be > min_distance");
+  if (!(table_distance >= 0)) fail("table_distance", "must be >= 0 m");
 }
 
 ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig& rig,
@@ -87,6 +88,16 @@ ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig
 std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
                                           const StereoRig& rig, const RelationOptions& options) {
   options.Check();
+  std::vector<bool> on_table(contours.size(), false);
+  if (rig.table_plane_in_cam) {
+    const Eigen::Vector4d& plane = *rig.table_plane_in_cam;
+    for (size_t i = 0; i < contours.size(); ++i) {
+      on_table[i] = std::all_of(
+          contours[i].points.begin(), contours[i].points.end(), [&](const Eigen::Vector3d& p) {
+            return plane.head<3>().dot(p) + plane.w() <= options.table_distance;
+          });
+    }
+  }
   std::vector<ContourPair> out;
   for (size_t i = 0; i < contours.size(); ++i) {
     for (size_t j = i + 1; j < contours.size(); ++j) {
@@ -98,6 +109,7 @@ std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
       p.coplanarity_angle = r.coplanarity_angle;
       p.colour_distance = r.colour_distance;
       p.normal = r.normal;
+      p.on_table = on_table[i] || on_table[j];
       out.push_back(p);
     }
   }

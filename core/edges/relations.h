@@ -17,6 +17,10 @@ struct ContourPair {
   double coplanarity_angle = 0;  // rad, between the two planes spanned with the joining vector
   double colour_distance = 0;    // Delta E between the sides that face each other
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit common plane normal, towards camera
+  // A contour of the pair lies on the table plane (every point within table_distance): kept for
+  // display, never a grasp seed (DESIGN section 5, "Table"). Most pairs of a textured table
+  // are of this kind, and so are the chance alignments of a table line with an object edge.
+  bool on_table = false;
 
   bool operator==(const ContourPair& o) const;
 };
@@ -29,6 +33,7 @@ struct RelationOptions {
   double max_colour_distance = 20.0;    // Delta E between the facing sides
   double min_distance = 0.01;           // m: between contour centres
   double max_distance = 0.30;           // m: between contour centres (beyond any hand span)
+  double table_distance = 0.01;         // m: a contour this close to the table plane is on it
 
   template <class V>
   void Visit(V&& v) {
@@ -37,6 +42,7 @@ struct RelationOptions {
     v("max_colour_distance", max_colour_distance, "Delta E: co-colority threshold");
     v("min_distance", min_distance, "m: minimum distance between contour centres");
     v("max_distance", max_distance, "m: maximum distance between contour centres");
+    v("table_distance", table_distance, "m: contours within it of the table plane are on it");
   }
   void Check() const;  // throws InputError("--set", "relations.<field>", ...)
 };
@@ -55,7 +61,8 @@ struct ContourRelation {
 ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig& rig,
                              const RelationOptions& options);
 
-// Every coplanar, co-coloured pair, a < b, in id order.
+// Every coplanar, co-coloured pair, a < b, in id order; on_table set from
+// rig.table_plane_in_cam when the rig has one.
 std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
                                           const StereoRig& rig, const RelationOptions& options);
 

@@ -105,10 +105,11 @@ std::vector<ReportLayer> DrawEdgeLayers(const StereoFrame& frame, const EdgeBran
     layers.push_back(std::move(layer));
   }
 
-  auto draw_contour = [&](cv::Mat& image, const Contour& c, const cv::Scalar& colour) {
+  auto draw_contour = [&](cv::Mat& image, const Contour& c, const cv::Scalar& colour,
+                          int thickness) {
     std::vector<cv::Point> pts;
     for (const Eigen::Vector3d& p : c.polyline) pts.push_back(Fixed(cam.Project(p)));
-    cv::polylines(image, pts, false, colour, 2, cv::LINE_AA, kShift);
+    cv::polylines(image, pts, false, colour, thickness, cv::LINE_AA, kShift);
     if (!pts.empty()) {
       cv::circle(image, pts.front(), 3 << kShift, colour, cv::FILLED, cv::LINE_AA, kShift);
       cv::circle(image, pts.back(), 3 << kShift, colour, cv::FILLED, cv::LINE_AA, kShift);
@@ -121,7 +122,7 @@ std::vector<ReportLayer> DrawEdgeLayers(const StereoFrame& frame, const EdgeBran
                                  frame.left);
     long points = 0;
     for (const Contour& c : r.contours) {
-      draw_contour(layer.image, c, DistinctColour(c.id.value));
+      draw_contour(layer.image, c, DistinctColour(c.id.value), 2);
       points += static_cast<long>(c.polyline.size());
     }
     layer.counts = {{"contours", static_cast<long>(r.contours.size())},
@@ -131,24 +132,43 @@ std::vector<ReportLayer> DrawEdgeLayers(const StereoFrame& frame, const EdgeBran
   {
     ReportLayer layer = NewLayer(
         "edges-contour-pairs", "Coplanar co-coloured contour pairs",
-        "Each pair in its own colour: both contours and a thin line joining their centres.",
+        "Each pair in its own colour: both contours and a thin line joining their centres. "
+        "Pairs with a contour on the table plane (never grasped) are drawn dim and thin.",
         frame.left);
     std::vector<const Contour*> by_id(r.contours.size(), nullptr);
     for (const Contour& c : r.contours) {
       if (c.id.value >= 0 && c.id.value < static_cast<int>(by_id.size())) by_id[c.id.value] = &c;
     }
     int k = 0;
+    long on_table = 0;
+    // Table pairs first, so the object pairs are drawn over them.
+    std::vector<const ContourPair*> order;
     for (const ContourPair& p : r.contour_pairs) {
+      if (p.on_table) order.push_back(&p);
+    }
+    for (const ContourPair& p : r.contour_pairs) {
+      if (!p.on_table) order.push_back(&p);
+    }
+    for (const ContourPair* pp : order) {
+      const ContourPair& p = *pp;
       const Contour* a = p.a.value < static_cast<int>(by_id.size()) ? by_id[p.a.value] : nullptr;
       const Contour* b = p.b.value < static_cast<int>(by_id.size()) ? by_id[p.b.value] : nullptr;
       if (!a || !b) continue;
+      if (p.on_table) {
+        ++on_table;
+        const cv::Scalar dim(90, 90, 90);
+        draw_contour(layer.image, *a, dim, 1);
+        draw_contour(layer.image, *b, dim, 1);
+        continue;
+      }
       const cv::Scalar colour = DistinctColour(k++);
-      draw_contour(layer.image, *a, colour);
-      draw_contour(layer.image, *b, colour);
+      draw_contour(layer.image, *a, colour, 2);
+      draw_contour(layer.image, *b, colour, 2);
       cv::line(layer.image, Fixed(cam.Project(a->centre)), Fixed(cam.Project(b->centre)), colour, 1,
                cv::LINE_AA, kShift);
     }
-    layer.counts = {{"pairs", static_cast<long>(r.contour_pairs.size())}};
+    layer.counts = {{"pairs", static_cast<long>(r.contour_pairs.size())},
+                    {"on the table", on_table}};
     layers.push_back(std::move(layer));
   }
   return layers;

@@ -16,6 +16,7 @@
 #include "render/embree/stereo_renderer.h"
 #include "render/overlay/draw_util.h"
 #include "render/overlay/edge_layers.h"
+#include "tests/edges/edge_gt.h"
 #include "tests/edges/edge_test_scene.h"
 #include "tests/testing/test_paths.h"
 
@@ -24,27 +25,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Smallest |z - gt| over a (2r+1)^2 window of ground-truth depth around pixel (u, v): edges sit
-// on depth discontinuities, where the pixel itself may show the surface behind.
-double NearestSurfaceDepthError(const cv::Mat& depth, double u, double v, double z, int r = 2) {
-  const int cu = static_cast<int>(std::lround(u)), cv_ = static_cast<int>(std::lround(v));
-  double best = 1e9;
-  for (int dv = -r; dv <= r; ++dv) {
-    for (int du = -r; du <= r; ++du) {
-      const int x = cu + du, y = cv_ + dv;
-      if (x < 0 || y < 0 || x >= depth.cols || y >= depth.rows) continue;
-      const float d = depth.at<float>(y, x);
-      if (d > 0) best = std::min(best, std::abs(z - d));
-    }
-  }
-  return best;
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 1e9;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+using testing::ContourObject;
+using testing::Edge3D;
+using testing::HasPair;
+using testing::Median;
+using testing::NearestSurfaceDepthError;
 
 double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                          const Eigen::Vector3d& b) {
@@ -52,10 +37,6 @@ double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (a + t * ab - p).norm();
 }
-
-struct Edge3D {
-  Eigen::Vector3d a, b;  // left camera frame, m
-};
 
 class EdgeScene : public ::testing::Test {
  protected:
@@ -77,54 +58,14 @@ class EdgeScene : public ::testing::Test {
     delete scene_;
   }
 
-  // The top edges of object i in the left camera frame.
   static std::array<Edge3D, 4> TopEdgesInCam(int object) {
-    const Eigen::Isometry3d cam_from_world = scene_->rig.world_from_cam->inverse();
-    std::array<Edge3D, 4> out;
-    const auto edges = testing::TopEdges(scene_->objects[object]);
-    for (int k = 0; k < 4; ++k)
-      out[k] = {cam_from_world * edges[k].first, cam_from_world * edges[k].second};
-    return out;
+    return testing::TopEdgesInCam(*scene_, object);
   }
-
-  // Samples along an edge (away from its corners) that the left camera sees.
   static std::vector<Eigen::Vector3d> VisibleSamples(const Edge3D& e) {
-    std::vector<Eigen::Vector3d> out;
-    const double len = (e.b - e.a).norm();
-    const PinholeCamera& cam = frame_->rig.camera;
-    for (double s = 0.012; s <= len - 0.012; s += 0.002) {
-      const Eigen::Vector3d p = e.a + s / len * (e.b - e.a);
-      const Eigen::Vector2d uv = cam.Project(p);
-      if (!cam.Contains(uv.x(), uv.y())) continue;
-      if (NearestSurfaceDepthError(frame_->gt.depth, uv.x(), uv.y(), p.z(), 1) < 0.002) {
-        out.push_back(p);
-      }
-    }
-    return out;
+    return testing::VisibleSamples(e, *frame_);
   }
-
-  // The contour that covers most samples of an edge (within `tol` m), and the fraction covered.
   static std::pair<int, double> BestCover(const std::vector<Eigen::Vector3d>& samples, double tol) {
-    int best = -1;
-    double best_fraction = 0;
-    for (size_t c = 0; c < result_->contours.size(); ++c) {
-      const Contour& contour = result_->contours[c];
-      int covered = 0;
-      for (const Eigen::Vector3d& s : samples) {
-        for (const Eigen::Vector3d& p : contour.points) {
-          if ((p - s).norm() < tol) {
-            ++covered;
-            break;
-          }
-        }
-      }
-      const double f = samples.empty() ? 0 : covered / static_cast<double>(samples.size());
-      if (f > best_fraction) {
-        best_fraction = f;
-        best = static_cast<int>(c);
-      }
-    }
-    return {best, best_fraction};
+    return testing::BestCover(result_->contours, samples, tol);
   }
 
   static Scene* scene_;
@@ -223,39 +164,6 @@ TEST_F(EdgeScene, EveryVisibleTopEdgeCoveredByOneContour) {
     }
   }
   EXPECT_GE(checked, 6) << "the scene should show most top edges";
-}
-
-// Ground-truth object of a contour: the most frequent object id in small windows around the
-// left-image projections of its points (-1 for none).
-int ContourObject(const Contour& c, const StereoFrame& frame) {
-  std::map<int, int> votes;
-  for (const Eigen::Vector3d& p : c.points) {
-    const Eigen::Vector2d uv = frame.rig.camera.Project(p);
-    for (int dv = -2; dv <= 2; ++dv) {
-      for (int du = -2; du <= 2; ++du) {
-        const int x = static_cast<int>(std::lround(uv.x())) + du;
-        const int y = static_cast<int>(std::lround(uv.y())) + dv;
-        if (x < 0 || y < 0 || x >= frame.gt.ids.cols || y >= frame.gt.ids.rows) continue;
-        const int id = frame.gt.ids.at<uint16_t>(y, x);
-        if (id >= 2) ++votes[id - 2];
-      }
-    }
-  }
-  int best = -1, n = 0;
-  for (const auto& [id, count] : votes) {
-    if (count > n) {
-      best = id;
-      n = count;
-    }
-  }
-  return best;
-}
-
-bool HasPair(const std::vector<ContourPair>& pairs, int a, int b) {
-  for (const ContourPair& p : pairs) {
-    if ((p.a.value == a && p.b.value == b) || (p.a.value == b && p.b.value == a)) return true;
-  }
-  return false;
 }
 
 TEST_F(EdgeScene, OppositeTopEdgesOfABoxAreCoplanarAndCocoloured) {
