@@ -258,19 +258,32 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
     c.direction = eig.eigenvectors().col(2).normalized();
     if (c.direction.dot(c.points.back() - c.points.front()) < 0) c.direction = -c.direction;
     // Side colours relative to the chain direction: a segment pointing against the local chain
-    // direction has its sides swapped.
+    // direction has its sides swapped. Per-channel medians, not means: along a printed label
+    // a side sample now and then lands on a letter or stripe, and the median keeps the
+    // surface's own colour that co-colority compares.
+    std::array<std::vector<float>, 9> channels;
     for (size_t m = 0; m < chain.size(); ++m) {
       const LineSegment3D& s = segments[chain[m]];
       const Eigen::Vector3d local =
           m + 1 < chain.size() ? c.points[m + 1] - c.points[m] : c.points[m] - c.points[m - 1];
       const bool along = s.direction.dot(local) >= 0;
-      c.colour_left += along ? s.colour_left : s.colour_right;
-      c.colour_right += along ? s.colour_right : s.colour_left;
-      c.colour_middle += s.colour_middle;
+      const Eigen::Vector3f& l = along ? s.colour_left : s.colour_right;
+      const Eigen::Vector3f& r = along ? s.colour_right : s.colour_left;
+      for (int ch = 0; ch < 3; ++ch) {
+        channels[ch].push_back(l[ch]);
+        channels[3 + ch].push_back(s.colour_middle[ch]);
+        channels[6 + ch].push_back(r[ch]);
+      }
     }
-    c.colour_left /= static_cast<float>(k);
-    c.colour_right /= static_cast<float>(k);
-    c.colour_middle /= static_cast<float>(k);
+    auto median = [](std::vector<float>& v) {
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
+    for (int ch = 0; ch < 3; ++ch) {
+      c.colour_left[ch] = median(channels[ch]);
+      c.colour_middle[ch] = median(channels[3 + ch]);
+      c.colour_right[ch] = median(channels[6 + ch]);
+    }
     c.polyline = SimplifyPolyline(c.points, options.polyline_tolerance * mean_len);
     for (size_t m = 1; m < c.polyline.size(); ++m)
       c.length += (c.polyline[m] - c.polyline[m - 1]).norm();

@@ -31,7 +31,7 @@ struct Contour {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();   // unit principal axis, first -> last
   double length = 0;                                      // m, along the polyline
   double confidence = 0;                                  // [0, 1], mean segment confidence
-  Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();  // linear RGB, mean per side
+  Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();  // linear RGB, median per side
   Eigen::Vector3f colour_middle = Eigen::Vector3f::Zero();
   Eigen::Vector3f colour_right = Eigen::Vector3f::Zero();
 

@@ -6,8 +6,6 @@
 #include <cmath>
 #include <map>
 
-#include "tests/edges/edge_test_scene.h"
-
 namespace ecvgrasp::testing {
 
 double NearestSurfaceDepthError(const cv::Mat& depth, double u, double v, double z, int r) {
@@ -31,12 +29,29 @@ double Median(std::vector<double> v) {
 }
 
 std::array<Edge3D, 4> TopEdgesInCam(const Scene& scene, int object) {
-  const Eigen::Isometry3d cam_from_world = scene.rig.world_from_cam->inverse();
-  std::array<Edge3D, 4> out;
-  const auto edges = TopEdges(scene.objects[object]);
-  for (int k = 0; k < 4; ++k) {
-    out[k] = {cam_from_world * edges[k].first, cam_from_world * edges[k].second};
+  const SceneObject& box = scene.objects[object];
+  const Eigen::Matrix3d r = box.world_from_object.linear();
+  // The object axis nearest the world's up and its sign; the other two span the face.
+  int up = 0;
+  for (int i = 1; i < 3; ++i) {
+    if (std::abs(r(2, i)) > std::abs(r(2, up))) up = i;
   }
+  const double sign = r(2, up) > 0 ? 1 : -1;
+  const int u = (up + 1) % 3, v = (up + 2) % 3;
+  const Eigen::Vector3d h = box.shape.box_size / 2;
+  auto corner = [&](double su, double sv) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    c[up] = sign * h[up];
+    c[u] = su * h[u];
+    c[v] = sv * h[v];
+    return c;
+  };
+  const std::array<Eigen::Vector3d, 4> c = {corner(-1, -1), corner(1, -1), corner(1, 1),
+                                            corner(-1, 1)};
+  const Eigen::Isometry3d cam_from_object =
+      scene.rig.world_from_cam->inverse() * box.world_from_object;
+  std::array<Edge3D, 4> out;
+  for (int k = 0; k < 4; ++k) out[k] = {cam_from_object * c[k], cam_from_object * c[(k + 1) % 4]};
   return out;
 }
 

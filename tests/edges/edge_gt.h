@@ -25,7 +25,8 @@ struct Edge3D {
 };
 
 // The four top edges of a box object in the left camera frame, in order around the top face
-// (edges k and k + 2 are opposite).
+// (edges k and k + 2 are opposite). The top face is the face whose outward normal is nearest
+// the world's up (+z), so a lying box works too.
 std::array<Edge3D, 4> TopEdgesInCam(const Scene& scene, int object);
 
 // Points every `step` m along an edge, `margin` m away from its ends, that the left camera

@@ -90,16 +90,4 @@ Scene EdgeTestScene(int width, int height) {
   return s;
 }
 
-std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 4> TopEdges(const SceneObject& box) {
-  const Eigen::Vector3d h = box.shape.box_size / 2;
-  const std::array<Eigen::Vector3d, 4> c = {
-      Eigen::Vector3d(-h.x(), -h.y(), h.z()), Eigen::Vector3d(h.x(), -h.y(), h.z()),
-      Eigen::Vector3d(h.x(), h.y(), h.z()), Eigen::Vector3d(-h.x(), h.y(), h.z())};
-  std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 4> out;
-  for (int k = 0; k < 4; ++k) {
-    out[k] = {box.world_from_object * c[k], box.world_from_object * c[(k + 1) % 4]};
-  }
-  return out;
-}
-
 }  // namespace ecvgrasp::testing

@@ -15,8 +15,4 @@ namespace ecvgrasp::testing {
 // 8 x 8 x 9 cm). `width` x `height` image with the focal length scaled to keep the view.
 Scene EdgeTestScene(int width = 1280, int height = 960);
 
-// The four top edges of a box object as (start, end) points in the world frame, in order
-// around the top face so that edges k and k + 2 are opposite.
-std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 4> TopEdges(const SceneObject& box);
-
 }  // namespace ecvgrasp::testing
