@@ -74,9 +74,8 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
                             {"surflings", counts[6].second},     {"surfaces", counts[7].second}};
 
   if (draw_layers) {
-    cv::Mat left_copy = frame.left.clone();
     result.layers.push_back(
-        {"left", "Left image", "input", "The rectified left camera image.", left_copy, {}});
+        {"left", "Left image", "input", "The rectified left camera image.", frame.left, {}});
     for (ReportLayer& l : DrawGroundTruthLayers(frame)) result.layers.push_back(std::move(l));
     for (ReportLayer& l : DrawEdgeLayers(frame, edges)) result.layers.push_back(std::move(l));
     for (ReportLayer& l : DrawTextureLayers(frame, texture)) result.layers.push_back(std::move(l));
