@@ -69,23 +69,20 @@ void AddDisc(TriangleMesh& m, double r_outer, double r_inner, double z, bool up,
     return Eigen::Vector2f(static_cast<float>(0.5 + x / (2 * uv_radius)),
                            static_cast<float>(0.5 + (up ? -y : y) / (2 * uv_radius)));
   };
-  const int outer = static_cast<int>(m.vertices.size());
-  for (int k = 0; k < segments; ++k) {
-    const double theta = 2.0 * kPi * k / segments;
-    const double x = r_outer * std::cos(theta), y = r_outer * std::sin(theta);
-    m.vertices.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-    m.normals.push_back(normal);
-    m.uvs.push_back(uv(x, y));
-  }
-  const int inner = static_cast<int>(m.vertices.size());
-  const int inner_count = r_inner > 0 ? segments : 1;
-  for (int k = 0; k < inner_count; ++k) {
-    const double theta = 2.0 * kPi * k / segments;
-    const double x = r_inner * std::cos(theta), y = r_inner * std::sin(theta);
-    m.vertices.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-    m.normals.push_back(normal);
-    m.uvs.push_back(uv(x, y));
-  }
+  // A ring of `count` vertices at `radius` (a single centre vertex when radius is 0).
+  auto add_ring = [&](double radius, int count) {
+    const int first = static_cast<int>(m.vertices.size());
+    for (int k = 0; k < count; ++k) {
+      const double theta = 2.0 * kPi * k / segments;
+      const double x = radius * std::cos(theta), y = radius * std::sin(theta);
+      m.vertices.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+      m.normals.push_back(normal);
+      m.uvs.push_back(uv(x, y));
+    }
+    return first;
+  };
+  const int outer = add_ring(r_outer, segments);
+  const int inner = add_ring(r_inner, r_inner > 0 ? segments : 1);
   for (int k = 0; k < segments; ++k) {
     const int o0 = outer + k, o1 = outer + (k + 1) % segments;
     const int i0 = r_inner > 0 ? inner + k : inner;
