@@ -74,8 +74,14 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
                             {"surflings", counts[6].second},     {"surfaces", counts[7].second}};
 
   if (draw_layers) {
-    result.layers.push_back(
-        {"left", "Left image", "input", "The rectified left camera image.", frame.left, {}});
+    // The left image is already on the page as left.png; the layer points at it.
+    result.layers.push_back({"left",
+                             "Left image",
+                             "input",
+                             "The rectified left camera image.",
+                             frame.left,
+                             {},
+                             "left.png"});
     for (ReportLayer& l : DrawGroundTruthLayers(frame)) result.layers.push_back(std::move(l));
     for (ReportLayer& l : DrawEdgeLayers(frame, edges)) result.layers.push_back(std::move(l));
     for (ReportLayer& l : DrawTextureLayers(frame, texture)) result.layers.push_back(std::move(l));

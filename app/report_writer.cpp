@@ -69,8 +69,11 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
   // Group layers by branch, keeping first-seen branch order.
   nlohmann::json branches = nlohmann::json::array();
   for (const ReportLayer& layer : in.layers) {
-    const std::string file = "layers/" + layer.id + ".png";
-    WritePng(dir / file, layer.image);
+    std::string file = layer.existing_file;
+    if (file.empty()) {
+      file = "layers/" + layer.id + ".png";
+      WritePng(dir / file, layer.image);
+    }
     nlohmann::json counts = nlohmann::json::array();
     for (size_t i = 0; i < layer.counts.size(); ++i) {
       counts.push_back({{"name", layer.counts[i].first},

@@ -17,6 +17,9 @@ struct ReportLayer {
   std::string caption;  // one sentence: what the colours mean
   cv::Mat image;        // CV_8UC3 BGR (drawn over a dimmed copy of the left image) or CV_8UC4
   std::vector<std::pair<std::string, long>> counts;  // e.g. {"primitives (left)", 1234}
+  // When set, the page shows this file (relative to the scene page, e.g. "left.png") and
+  // `image` is not written again.
+  std::string existing_file = {};
 };
 
 }  // namespace ecvgrasp
