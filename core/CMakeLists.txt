@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# Dependencies point one way: common <- geometry <- io <- scene <- stereo <- edges, texture.
+# Dependencies point one way: common <- geometry <- io <- scene <- stereo <- edges, texture;
+# sim depends on scene (and hand, grasp file types).
 add_subdirectory(common)
 add_subdirectory(geometry)
 add_subdirectory(io)
@@ -7,3 +8,4 @@ add_subdirectory(scene)
 add_subdirectory(stereo)
 add_subdirectory(edges)
 add_subdirectory(texture)
+add_subdirectory(sim)

@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+ecvgrasp_test(sim_physics_test SOURCES collision_geometry_test.cpp frames_test.cpp scene_physics_test.cpp
+              DEPS ecv_sim)
