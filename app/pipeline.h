@@ -1,9 +1,15 @@
 // SPDX-License-Identifier: MIT
-// The per-scene pipeline shared by `analyze`, `report` and `demo`: options from --set, the
-// stages run in order on a stereo frame, the hierarchy JSON and the report layers.
+// The per-scene pipeline shared by `analyze`, `report` and `demo`.
+//
+// A stage is registered once, in its own file under app/stages/: its `--set` option groups
+// (through PipelineOptions::VisitStages), how it runs on the PipelineState, what it adds to
+// hierarchy.json, its report layers and its counts. PipelineStages() lists the stages in run
+// order. Adding a stage means: its Options member and one VisitStages line below, its result
+// member in PipelineState, one file in app/stages/ and one line in app/stages/stages.cpp.
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +26,14 @@ struct PipelineOptions {
   RenderOptions render;
   EdgeBranchOptions edges;
   TextureBranchOptions texture;
+  // Every `--set` stage, in the order the report's Configuration section lists them.
+  template <class V>
+  void VisitStages(V&& v) {
+    v("render", render);
+    edges.VisitStages(v);
+    texture.VisitStages(v);
+  }
+  void Check() const { CheckStages(*this); }
 };
 
 // Applies `--set` overrides (throws InputError on unknown stages/options or bad values) and
@@ -28,6 +42,37 @@ PipelineOptions MakePipelineOptions(const std::vector<std::string>& set);
 // {stage: {option: value}} for every stage, as used.
 nlohmann::json PipelineOptionsToJson(const PipelineOptions& options);
 
+// What the stages have produced so far on one frame; each stage reads earlier members and
+// fills its own.
+struct PipelineState {
+  explicit PipelineState(const StereoFrame& f) : frame(f) {}
+  const StereoFrame& frame;
+  std::optional<EdgeBranchResult> edges;
+  std::optional<TextureBranchResult> texture;
+};
+
+// One row of a scene's counts; `headline` (short) also makes it a column of the index page.
+struct StageCount {
+  std::string name;
+  long value = 0;
+  std::string headline = {};
+};
+
+struct PipelineStage {
+  std::string name;  // progress messages and timing rows ("edges: matching (ms)")
+  // Runs the stage on `state`, filling its result; appends its steps' wall-clock ms.
+  void (*run)(const PipelineOptions&, PipelineState&,
+              std::vector<std::pair<std::string, double>>& timings_ms) = nullptr;
+  // Adds the stage's keys to hierarchy.json.
+  void (*to_json)(const PipelineState&, nlohmann::json& hierarchy) = nullptr;
+  // The stage's report layers, in display order.
+  std::vector<ReportLayer> (*layers)(const PipelineState&) = nullptr;
+  std::vector<StageCount> (*counts)(const PipelineState&) = nullptr;
+};
+
+// Every stage, in run order (app/stages/stages.cpp).
+const std::vector<PipelineStage>& PipelineStages();
+
 struct AnalysisResult {
   nlohmann::json hierarchy = nlohmann::json::object();        // hierarchy.json
   std::vector<ReportLayer> layers;                            // report layers, in display order
@@ -35,7 +80,7 @@ struct AnalysisResult {
   std::vector<std::pair<std::string, long>> headline_counts;  // for the index table
 };
 
-// Runs both ECV branches on the frame. Layers are drawn only when `draw_layers`.
+// Runs every stage on the frame. Layers are drawn only when `draw_layers`.
 AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
                             bool draw_layers);
 

@@ -95,10 +95,7 @@ void BM_EdgeBranch(benchmark::State& state) {
     r = RunEdgeBranch(frame, options);
     benchmark::DoNotOptimize(r.segments.data());
   }
-  state.counters["primitives_ms"] = r.timings.primitives_ms;
-  state.counters["matching_ms"] = r.timings.matching_ms;
-  state.counters["contours_ms"] = r.timings.contours_ms;
-  state.counters["relations_ms"] = r.timings.relations_ms;
+  for (const auto& [step, ms] : r.timings_ms) state.counters[step + "_ms"] = ms;
   state.counters["primitives"] = static_cast<double>(r.left.size() + r.right.size());
   state.counters["segments"] = static_cast<double>(r.segments.size());
   state.counters["contours"] = static_cast<double>(r.contours.size());

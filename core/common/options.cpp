@@ -60,15 +60,20 @@ void ParseOptionValue(const std::string& qualified, const std::string& text, flo
   out = static_cast<float>(v);
 }
 
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
 void CheckAllOverridesUsed(const std::vector<OptionOverride>& overrides,
                            const std::vector<std::string>& known_stages) {
   for (const OptionOverride& o : overrides) {
     if (o.used) continue;
     if (std::find(known_stages.begin(), known_stages.end(), o.stage) == known_stages.end()) {
-      std::string list;
-      for (const auto& s : known_stages) list += (list.empty() ? "" : ", ") + s;
-      throw InputError("--set", o.stage + "." + o.name,
-                       fmt::format("unknown stage '{}' (stages: {})", o.stage, list));
+      throw InputError(
+          "--set", o.stage + "." + o.name,
+          fmt::format("unknown stage '{}' (stages: {})", o.stage, JoinNames(known_stages)));
     }
   }
 }

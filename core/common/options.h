@@ -39,8 +39,20 @@ void ParseOptionValue(const std::string& qualified, const std::string& text, int
 void ParseOptionValue(const std::string& qualified, const std::string& text, double& out);
 void ParseOptionValue(const std::string& qualified, const std::string& text, float& out);
 
+// The option names of one Options struct, in declaration order.
+template <class Options>
+std::vector<std::string> OptionNames(const Options& options) {
+  std::vector<std::string> names;
+  const_cast<Options&>(options).Visit(
+      [&](const char* name, auto& /*field*/, const char* /*doc*/) { names.emplace_back(name); });
+  return names;
+}
+
+// "a, b, c"
+std::string JoinNames(const std::vector<std::string>& names);
+
 // Applies every override whose stage is `stage` to `options`, marking it used. Unknown option
-// names for this stage throw InputError.
+// names for this stage throw InputError listing the stage's options.
 template <class Options>
 void ApplyOverrides(const std::string& stage, std::vector<OptionOverride>& overrides,
                     Options& options) {
@@ -54,7 +66,9 @@ void ApplyOverrides(const std::string& stage, std::vector<OptionOverride>& overr
       }
     });
     if (!found) {
-      throw InputError("--set", stage + "." + o.name, "no such option in stage '" + stage + "'");
+      throw InputError("--set", stage + "." + o.name,
+                       "no such option in stage '" + stage +
+                           "' (options: " + JoinNames(OptionNames(options)) + ")");
     }
     o.used = true;
   }
@@ -72,6 +86,48 @@ nlohmann::json OptionsToJson(const Options& options) {
   const_cast<Options&>(options).Visit(
       [&](const char* name, auto& field, const char* /*doc*/) { j[name] = field; });
   return j;
+}
+
+// Stage groups. A struct holding several stages' Options names each stage once,
+//
+//   template <class V> void VisitStages(V&& v) {
+//     v("primitives", primitives);
+//     v("matching", matching);
+//   }
+//
+// (a group may forward to a nested group's VisitStages), and gets its stage names, `--set`,
+// JSON and Check() from the helpers below: a stage's name is typed in exactly one place.
+
+template <class Group>
+std::vector<std::string> StageNames(const Group& group) {
+  std::vector<std::string> names;
+  const_cast<Group&>(group).VisitStages(
+      [&](const char* stage, auto& /*options*/) { names.emplace_back(stage); });
+  return names;
+}
+
+// Applies the overrides of every stage in the group (marking them used). Overrides of other
+// stages are left for CheckAllOverridesUsed.
+template <class Group>
+void ApplyStageOverrides(std::vector<OptionOverride>& overrides, Group& group) {
+  group.VisitStages(
+      [&](const char* stage, auto& options) { ApplyOverrides(stage, overrides, options); });
+}
+
+// {stage: {option: value}}
+template <class Group>
+nlohmann::json StageOptionsToJson(const Group& group) {
+  nlohmann::json j = nlohmann::json::object();
+  const_cast<Group&>(group).VisitStages(
+      [&](const char* stage, auto& options) { j[stage] = OptionsToJson(options); });
+  return j;
+}
+
+// Every stage's Check(), in order; each throws InputError naming "stage.field".
+template <class Group>
+void CheckStages(const Group& group) {
+  const_cast<Group&>(group).VisitStages(
+      [](const char* /*stage*/, auto& options) { options.Check(); });
 }
 
 }  // namespace ecvgrasp

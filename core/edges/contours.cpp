@@ -13,13 +13,11 @@
 #include <unordered_map>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/colour.h"
 
 namespace ecvgrasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 // Spatial hash of segment positions with cells of `cell` metres.
 class Grid {
@@ -145,9 +143,9 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
     lab_l[i] = LinearRgbToLab(segments[i].colour_left);
     lab_r[i] = LinearRgbToLab(segments[i].colour_right);
   }
-  const double max_angle = options.max_link_angle * kDeg;
-  const double max_turn = options.max_direction_change * kDeg;
-  const double max_gap_angle = options.max_gap_angle * kDeg;
+  const double max_angle = options.max_link_angle * kDegToRad;
+  const double max_turn = options.max_direction_change * kDegToRad;
+  const double max_gap_angle = options.max_gap_angle * kDegToRad;
 
   // Candidate links between segment ends: end 1 lies ahead along a segment's tangent, end 0
   // behind. Collinearity and co-circularity are judged in the left image, where orientations

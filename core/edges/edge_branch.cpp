@@ -3,21 +3,16 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <thread>
 
 #include "core/common/errors.h"
+#include "core/common/timer.h"
+#include "core/common/units.h"
 
 namespace ecvgrasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double MsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json Vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
@@ -38,32 +33,6 @@ nlohmann::json PrimitiveJson(const EdgePrimitive2D& p) {
 
 }  // namespace
 
-void EdgeBranchOptions::Check() const {
-  primitives.Check();
-  matching.Check();
-  contours.Check();
-  relations.Check();
-}
-
-std::vector<std::string> EdgeStageNames() {
-  return {"primitives", "matching", "contours", "relations"};
-}
-
-void ApplyEdgeOverrides(std::vector<OptionOverride>& overrides, EdgeBranchOptions& options) {
-  ApplyOverrides("primitives", overrides, options.primitives);
-  ApplyOverrides("matching", overrides, options.matching);
-  ApplyOverrides("contours", overrides, options.contours);
-  ApplyOverrides("relations", overrides, options.relations);
-  options.Check();
-}
-
-nlohmann::json EdgeOptionsToJson(const EdgeBranchOptions& options) {
-  return {{"primitives", OptionsToJson(options.primitives)},
-          {"matching", OptionsToJson(options.matching)},
-          {"contours", OptionsToJson(options.contours)},
-          {"relations", OptionsToJson(options.relations)}};
-}
-
 EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions& options) {
   options.Check();
   if (frame.left.empty()) throw InputError("--left", "", "empty image");
@@ -81,7 +50,7 @@ EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions
                     frame.left.rows, frame.rig.camera.width, frame.rig.camera.height));
   }
   EdgeBranchResult r;
-  auto t0 = std::chrono::steady_clock::now();
+  StageTimer timer(r.timings_ms);
   // The two images are independent: the right one on a second thread.
   std::exception_ptr right_error;
   std::thread right_thread([&] {
@@ -99,20 +68,14 @@ EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions
   }
   right_thread.join();
   if (right_error) std::rethrow_exception(right_error);
-  r.timings.primitives_ms = MsSince(t0);
-
-  t0 = std::chrono::steady_clock::now();
+  timer.Done("primitives");
   r.segments = MatchPrimitives(r.left, r.right, frame.rig, options.matching);
-  r.timings.matching_ms = MsSince(t0);
-
-  t0 = std::chrono::steady_clock::now();
+  timer.Done("matching");
   r.contours = BuildContours(r.segments, options.contours);
   RefineAlongContours(r.contours, options.contours, r.segments);
-  r.timings.contours_ms = MsSince(t0);
-
-  t0 = std::chrono::steady_clock::now();
+  timer.Done("contours");
   r.contour_pairs = FindContourPairs(r.contours, frame.rig, options.relations);
-  r.timings.relations_ms = MsSince(t0);
+  timer.Done("relations");
   return r;
 }
 
@@ -156,7 +119,7 @@ nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& r) {
   for (const auto& p : r.contour_pairs) {
     pairs.push_back({{"a", p.a.value},
                      {"b", p.b.value},
-                     {"coplanarity_angle_deg", p.coplanarity_angle * 180 / kPi},
+                     {"coplanarity_angle_deg", p.coplanarity_angle * kRadToDeg},
                      {"colour_distance", p.colour_distance},
                      {"normal", Vec(p.normal)},
                      {"on_table", p.on_table}});

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/common/options.h"
@@ -21,15 +22,15 @@ struct EdgeBranchOptions {
   MatchingOptions matching;
   ContourOptions contours;
   RelationOptions relations;
-  void Check() const;  // every stage's Check()
-};
-
-// Wall-clock time of each stage, ms (for the report; the benchmark measures speed).
-struct EdgeTimings {
-  double primitives_ms = 0;  // both images, run concurrently
-  double matching_ms = 0;
-  double contours_ms = 0;
-  double relations_ms = 0;
+  // The `--set` stage names, once (core/common/options.h: StageNames, ApplyStageOverrides...).
+  template <class V>
+  void VisitStages(V&& v) {
+    v("primitives", primitives);
+    v("matching", matching);
+    v("contours", contours);
+    v("relations", relations);
+  }
+  void Check() const { CheckStages(*this); }
 };
 
 struct EdgeBranchResult {
@@ -37,19 +38,15 @@ struct EdgeBranchResult {
   std::vector<LineSegment3D> segments;       // left camera frame, m
   std::vector<Contour> contours;
   std::vector<ContourPair> contour_pairs;
-  EdgeTimings timings;
+  // Wall-clock ms per step (primitives of both images run concurrently), for the report; the
+  // benchmark measures speed.
+  std::vector<std::pair<std::string, double>> timings_ms;
 };
 
 // Throws InputError on an empty pair, differing image sizes, or an image that disagrees with
 // the rig's image size; on bad options, InputError naming "stage.field".
 EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions& options);
 
-// {"primitives", "matching", "contours", "relations"}: the stage names of `--set`.
-std::vector<std::string> EdgeStageNames();
-// Applies the overrides of the edge stages (marking them used) and checks the result.
-void ApplyEdgeOverrides(std::vector<OptionOverride>& overrides, EdgeBranchOptions& options);
-// {stage: {field: value}}
-nlohmann::json EdgeOptionsToJson(const EdgeBranchOptions& options);
 // Keys primitives2d ({"left": [...], "right": [...]}), segments3d, contours, contour_pairs;
 // 3D in the left camera frame, metres; angles in radians unless the key says _deg.
 nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& result);

@@ -9,13 +9,11 @@
 #include <unordered_map>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/colour.h"
 
 namespace ecvgrasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 // What matching needs of a primitive, with its colours in CIELAB once.
 struct Feature {
@@ -68,7 +66,7 @@ Score Compare(const Feature& a, const Feature& b, const MatchingOptions& o) {
   const double raw = std::abs(a.p->orientation - b.p->orientation);
   s.flipped = raw > kPi / 2;
   const double d_orient = OrientationDifference(a.p->orientation, b.p->orientation);
-  if (d_orient > o.max_orientation_difference * kDeg) return s;
+  if (d_orient > o.max_orientation_difference * kDegToRad) return s;
   const Eigen::Vector3f& bl = s.flipped ? b.lab_right : b.lab_left;
   const Eigen::Vector3f& br = s.flipped ? b.lab_left : b.lab_right;
   const double e_left = (a.lab_left - bl).norm();
@@ -88,7 +86,7 @@ Score Compare(const Feature& a, const Feature& b, const MatchingOptions& o) {
     if (d_phase > o.max_phase_difference) return s;
   }
   const double e_colour = (e_mid + e_best + 0.5 * e_worst) / 2.5;
-  s.cost = o.orientation_weight * d_orient / (10 * kDeg) + o.phase_weight * d_phase / 0.5 +
+  s.cost = o.orientation_weight * d_orient / (10 * kDegToRad) + o.phase_weight * d_phase / 0.5 +
            o.colour_weight * e_colour / 10.0;
   return s;
 }
@@ -269,9 +267,9 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
   const std::vector<Feature> fl = Features(left), fr = Features(right);
   const double d_min = rig.DisparityFromDepth(options.z_max);
   const double d_max = rig.DisparityFromDepth(options.z_min);
-  const double min_sin = std::sin(options.min_epipolar_angle * kDeg);
+  const double min_sin = std::sin(options.min_epipolar_angle * kDegToRad);
   // Primitives on the other side may be slightly more horizontal than the gate on this side.
-  const double other_min_sin = std::sin(0.5 * options.min_epipolar_angle * kDeg);
+  const double other_min_sin = std::sin(0.5 * options.min_epipolar_angle * kDegToRad);
   double max_length = 0;
   for (const auto& p : left) max_length = std::max(max_length, p.length);
   // The primitives' segment length is about their spacing: the unit of the support radius.

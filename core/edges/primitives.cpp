@@ -13,12 +13,11 @@
 #include <opencv2/imgproc.hpp>
 #include <tuple>
 
+#include "core/common/units.h"
 #include "core/geometry/colour.h"
 
 namespace ecvgrasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Radial profile of the band-pass: a log-Gabor times a steep low-pass that keeps the filter
 // away from the Nyquist frequency (where the odd Riesz parts cannot be represented).

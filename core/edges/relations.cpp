@@ -7,13 +7,11 @@
 #include <cmath>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/colour.h"
 
 namespace ecvgrasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 // The side colour of `c` that faces `towards` in the left image (see Contour's side convention).
 Eigen::Vector3f FacingColour(const Contour& c, const Eigen::Vector3d& towards,
@@ -39,7 +37,7 @@ std::ostream& operator<<(std::ostream& os, const ContourPair& p) {
   return os << fmt::format(
              "ContourPair{{{} and {}: coplanarity {:.2f} deg, colour distance {:.1f}, normal "
              "({:.3f}, {:.3f}, {:.3f}){}}}",
-             p.a.value, p.b.value, p.coplanarity_angle / kDeg, p.colour_distance, p.normal.x(),
+             p.a.value, p.b.value, p.coplanarity_angle / kDegToRad, p.colour_distance, p.normal.x(),
              p.normal.y(), p.normal.z(), p.on_table ? ", on the table" : "");
 }
 
@@ -68,14 +66,14 @@ ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig
   const Eigen::Vector3d u = v / dist;
   // Planes spanned by each contour's direction and the joining vector.
   const Eigen::Vector3d na = a.direction.cross(u), nb = b.direction.cross(u);
-  const double min_sin = std::sin(options.min_joining_angle * kDeg);
+  const double min_sin = std::sin(options.min_joining_angle * kDegToRad);
   if (na.norm() < min_sin || nb.norm() < min_sin) return r;  // (nearly) collinear: no plane
   r.degenerate = false;
   const Eigen::Vector3d ua = na.normalized();
   Eigen::Vector3d ub = nb.normalized();
   if (ua.dot(ub) < 0) ub = -ub;
   r.coplanarity_angle = std::acos(std::clamp(ua.dot(ub), -1.0, 1.0));
-  r.coplanar = r.coplanarity_angle <= options.max_coplanarity_angle * kDeg;
+  r.coplanar = r.coplanarity_angle <= options.max_coplanarity_angle * kDegToRad;
   Eigen::Vector3d normal = (ua + ub).normalized();
   const Eigen::Vector3d mid = 0.5 * (a.centre + b.centre);
   if (normal.dot(-mid) < 0) normal = -normal;  // towards the camera

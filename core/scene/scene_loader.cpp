@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/plane.h"
 #include "core/geometry/pose.h"
 #include "core/scene/json_check.h"
@@ -23,7 +24,6 @@ namespace fs = std::filesystem;
 using internal::JsonNode;
 
 constexpr const char* kFormat = "ecvgrasp-scene/1";
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 // Where relative paths resolve and which folder they may not leave.
 struct PathContext {

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/units.h"
+
 namespace ecvgrasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Appends a quad (corners counter-clockwise seen from outside) with a flat normal.
 void AddQuad(TriangleMesh& m, const Eigen::Vector3d& centre, const Eigen::Vector3d& right,

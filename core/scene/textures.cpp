@@ -12,12 +12,11 @@
 #include <random>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/colour.h"
 
 namespace ecvgrasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 cv::Scalar ToScalar(const Eigen::Vector3f& rgb) { return {rgb.x(), rgb.y(), rgb.z()}; }
 

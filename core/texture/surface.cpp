@@ -7,14 +7,13 @@
 #include <cmath>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/plane.h"
 #include "core/texture/union_find.h"
 
 namespace ecvgrasp {
 
-namespace {
-constexpr double kDegToRad = M_PI / 180.0;
-}
+namespace {}
 
 void SurfaceOptions::Check() const {
   auto fail = [](const char* field, const std::string& what) {

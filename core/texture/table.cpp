@@ -5,12 +5,12 @@
 #include <random>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/plane.h"
 
 namespace ecvgrasp {
 
 namespace {
-constexpr double kDegToRad = M_PI / 180.0;
 
 // Orients n.x + d = 0 so that the camera centre (the origin) is on the positive side.
 Eigen::Vector4d TowardsCamera(Eigen::Vector4d plane) {

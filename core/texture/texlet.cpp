@@ -9,6 +9,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/colour.h"
 #include "core/geometry/plane.h"
 
@@ -22,7 +23,6 @@ void Fail(const char* field, const std::string& what) {
 
 bool InUnit(double x) { return x >= 0 && x <= 1; }
 
-constexpr double kDegToRad = M_PI / 180.0;
 const double kInvSqrt3 = 1.0 / std::sqrt(3.0);
 
 }  // namespace

@@ -1,33 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "core/texture/texture_branch.h"
 
-#include <chrono>
+#include "core/common/timer.h"
 
 namespace ecvgrasp {
 
-void TextureBranchOptions::Check() const {
-  disparity.Check();
-  texlets.Check();
-  surflings.Check();
-  surfaces.Check();
-  table.Check();
-}
-
 namespace {
-
-class StageTimer {
- public:
-  explicit StageTimer(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
-  void Done(const char* stage) {
-    const auto now = std::chrono::steady_clock::now();
-    out_.emplace_back(stage, std::chrono::duration<double, std::milli>(now - start_).count());
-    start_ = now;
-  }
-
- private:
-  std::vector<std::pair<std::string, double>>& out_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 template <class Vec>
 nlohmann::json Arr(const Vec& v) {
@@ -64,27 +42,6 @@ TextureBranchResult RunTextureBranch(const StereoFrame& frame,
   FlagOnTable(r.table, options.table, r.texlets, r.surflings, r.surfaces);
   timer.Done("table");
   return r;
-}
-
-std::vector<std::string> TextureStageNames() {
-  return {"disparity", "texlets", "surflings", "surfaces", "table"};
-}
-
-void ApplyTextureOverrides(std::vector<OptionOverride>& overrides, TextureBranchOptions& options) {
-  ApplyOverrides("disparity", overrides, options.disparity);
-  ApplyOverrides("texlets", overrides, options.texlets);
-  ApplyOverrides("surflings", overrides, options.surflings);
-  ApplyOverrides("surfaces", overrides, options.surfaces);
-  ApplyOverrides("table", overrides, options.table);
-  options.Check();
-}
-
-nlohmann::json TextureOptionsToJson(const TextureBranchOptions& options) {
-  return {{"disparity", OptionsToJson(options.disparity)},
-          {"texlets", OptionsToJson(options.texlets)},
-          {"surflings", OptionsToJson(options.surflings)},
-          {"surfaces", OptionsToJson(options.surfaces)},
-          {"table", OptionsToJson(options.table)}};
 }
 
 nlohmann::json TextureHierarchyToJson(const TextureBranchResult& r) {

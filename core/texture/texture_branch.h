@@ -25,7 +25,16 @@ struct TextureBranchOptions {
   SurflingOptions surflings;
   SurfaceOptions surfaces;
   TableOptions table;
-  void Check() const;  // every stage's Check()
+  // The `--set` stage names, once (core/common/options.h: StageNames, ApplyStageOverrides...).
+  template <class V>
+  void VisitStages(V&& v) {
+    v("disparity", disparity);
+    v("texlets", texlets);
+    v("surflings", surflings);
+    v("surfaces", surfaces);
+    v("table", table);
+  }
+  void Check() const { CheckStages(*this); }
 };
 
 struct TextureBranchResult {
@@ -37,19 +46,13 @@ struct TextureBranchResult {
   std::vector<Surfling> surflings;
   std::vector<Surface> surfaces;
   TablePlane table;
-  std::vector<std::pair<std::string, double>> timings_ms;  // per stage, in TextureStageNames order
+  std::vector<std::pair<std::string, double>> timings_ms;  // wall-clock ms per step
 };
 
 // Runs the branch on a rectified pair. Throws InputError for options or a working volume
 // impossible for the calibration. A pair without texture gives an empty hierarchy.
 TextureBranchResult RunTextureBranch(const StereoFrame& frame, const TextureBranchOptions& options);
 
-// {"disparity", "texlets", "surflings", "surfaces", "table"}: the `--set` stage names.
-std::vector<std::string> TextureStageNames();
-// Applies the overrides of the texture stages (marking them used) and checks the result.
-void ApplyTextureOverrides(std::vector<OptionOverride>& overrides, TextureBranchOptions& options);
-// {stage: {field: value}}.
-nlohmann::json TextureOptionsToJson(const TextureBranchOptions& options);
 // hierarchy.json's texture keys: "texlets", "surflings", "surfaces", "table" (left camera
 // frame, metres; colours linear RGB; ids index the lists).
 nlohmann::json TextureHierarchyToJson(const TextureBranchResult& result);

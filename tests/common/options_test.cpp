@@ -69,6 +69,46 @@ TEST(Options, BadValuesAndUnknownNamesNameTheOption) {
   }
 }
 
+TEST(Options, UnknownOptionListsTheStagesOptions) {
+  DemoOptions d;
+  std::vector<OptionOverride> o = {ParseOverride("edges.spacng=1")};
+  try {
+    ApplyOverrides("edges", o, d);
+    FAIL() << "accepted a misspelt option";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "edges.spacng");
+    EXPECT_NE(std::string(e.what()).find("options: spacing, count, enabled, ratio"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+struct DemoGroup {
+  DemoOptions first;
+  DemoOptions second;
+  template <class V>
+  void VisitStages(V&& v) {
+    v("first", first);
+    v("second", second);
+  }
+};
+
+TEST(Options, StageGroupsNameEachStageOnce) {
+  DemoGroup g;
+  EXPECT_EQ(StageNames(g), (std::vector<std::string>{"first", "second"}));
+  std::vector<OptionOverride> o = {ParseOverride("second.count=7"), ParseOverride("third.x=1")};
+  ApplyStageOverrides(o, g);
+  EXPECT_EQ(g.first.count, 3);
+  EXPECT_EQ(g.second.count, 7);
+  EXPECT_TRUE(o[0].used);
+  EXPECT_FALSE(o[1].used);  // left for CheckAllOverridesUsed
+  EXPECT_THROW(CheckAllOverridesUsed(o, StageNames(g)), InputError);
+  const nlohmann::json j = StageOptionsToJson(g);
+  EXPECT_EQ(j.size(), 2u);
+  EXPECT_EQ(j["second"]["count"].get<int>(), 7);
+  EXPECT_EQ(j["first"]["count"].get<int>(), 3);
+}
+
 TEST(Options, ToJsonListsEveryField) {
   const nlohmann::json j = OptionsToJson(DemoOptions{});
   EXPECT_EQ(j.size(), 4u);

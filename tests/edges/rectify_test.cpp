@@ -264,20 +264,26 @@ TEST(EdgeOptions, OverridesAndJson) {
   std::vector<OptionOverride> overrides = {ParseOverride("primitives.spacing=8"),
                                            ParseOverride("matching.z_max=2.5"),
                                            ParseOverride("relations.max_colour_distance=12")};
-  ApplyEdgeOverrides(overrides, o);
+  ApplyStageOverrides(overrides, o);
+  o.Check();
   EXPECT_DOUBLE_EQ(o.primitives.spacing, 8);
   EXPECT_DOUBLE_EQ(o.matching.z_max, 2.5);
   EXPECT_DOUBLE_EQ(o.relations.max_colour_distance, 12);
   for (const auto& ov : overrides) EXPECT_TRUE(ov.used);
-  const nlohmann::json j = EdgeOptionsToJson(o);
+  const nlohmann::json j = StageOptionsToJson(o);
   EXPECT_DOUBLE_EQ(j["primitives"]["spacing"].get<double>(), 8);
-  EXPECT_EQ(j.size(), EdgeStageNames().size());
-  for (const std::string& stage : EdgeStageNames()) EXPECT_TRUE(j.contains(stage)) << stage;
+  EXPECT_EQ(j.size(), StageNames(o).size());
+  for (const std::string& stage : StageNames(o)) EXPECT_TRUE(j.contains(stage)) << stage;
 
   std::vector<OptionOverride> unknown = {ParseOverride("contours.no_such=1")};
-  ExpectInputError([&] { ApplyEdgeOverrides(unknown, o); }, {"contours.no_such"});
+  ExpectInputError([&] { ApplyStageOverrides(unknown, o); }, {"contours.no_such"});
   std::vector<OptionOverride> bad = {ParseOverride("matching.z_min=3")};  // beyond z_max
-  ExpectInputError([&] { ApplyEdgeOverrides(bad, o); }, {"matching.z_max"});
+  ExpectInputError(
+      [&] {
+        ApplyStageOverrides(bad, o);
+        o.Check();
+      },
+      {"matching.z_max"});
 }
 
 }  // namespace

@@ -152,22 +152,24 @@ TEST(TextureOptions, OverridesReachEveryStageAndNonsenseIsRejected) {
       ParseOverride("texlets.cell_radius=8"), ParseOverride("surflings.colour_delta_e=14.5"),
       ParseOverride("surfaces.max_normal_angle_deg=25"),
       ParseOverride("table.use_calibration=false"), ParseOverride("disparity.z_max=2.0")};
-  ApplyTextureOverrides(overrides, options);
+  ApplyStageOverrides(overrides, options);
+  options.Check();
   EXPECT_EQ(options.texlets.cell_radius, 8);
   EXPECT_EQ(options.surflings.colour_delta_e, 14.5);
   EXPECT_EQ(options.surfaces.max_normal_angle_deg, 25);
   EXPECT_FALSE(options.table.use_calibration);
   EXPECT_EQ(options.disparity.z_max, 2.0);
   for (const auto& o : overrides) EXPECT_TRUE(o.used);
-  const nlohmann::json j = TextureOptionsToJson(options);
-  for (const std::string& stage : TextureStageNames()) EXPECT_TRUE(j.contains(stage)) << stage;
+  const nlohmann::json j = StageOptionsToJson(options);
+  for (const std::string& stage : StageNames(options)) EXPECT_TRUE(j.contains(stage)) << stage;
   EXPECT_EQ(j["texlets"]["cell_radius"], 8.0);
 
   std::vector<OptionOverride> bad = {ParseOverride("texlets.no_such_option=1")};
-  EXPECT_THROW(ApplyTextureOverrides(bad, options), InputError);
+  EXPECT_THROW(ApplyStageOverrides(bad, options), InputError);
   std::vector<OptionOverride> nonsense = {ParseOverride("surflings.max_texlets=2")};
   try {
-    ApplyTextureOverrides(nonsense, options);
+    ApplyStageOverrides(nonsense, options);
+    options.Check();
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "surflings.max_texlets");

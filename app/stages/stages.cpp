@@ -1,0 +1,11 @@
+// SPDX-License-Identifier: MIT
+#include "app/stages/stages.h"
+
+namespace ecvgrasp {
+
+const std::vector<PipelineStage>& PipelineStages() {
+  static const std::vector<PipelineStage> stages = {InputStage(), EdgeStage(), TextureStage()};
+  return stages;
+}
+
+}  // namespace ecvgrasp
