@@ -1,2 +1,3 @@
 add_subdirectory(embree)
+add_subdirectory(osmesa)
 add_subdirectory(overlay)

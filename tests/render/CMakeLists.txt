@@ -8,3 +8,7 @@ target_link_libraries(ecv_render_test_scenes PUBLIC ecv_scene)
 ecvgrasp_test(render_embree_test
               SOURCES stereo_renderer_test.cpp demo_scenes_test.cpp sampling_test.cpp
               DEPS ecv_render_embree ecv_render_test_scenes ecv_scene)
+
+ecvgrasp_test(render_osmesa_test
+              SOURCES inspection_renderer_test.cpp layers_3d_test.cpp
+              DEPS ecv_render_osmesa ecv_render_embree ecv_render_test_scenes ecv_scene ecv_io)
