@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: MIT
+ecvgrasp_test(hand_test SOURCES sdh2_test.cpp DEPS ecv_hand)
