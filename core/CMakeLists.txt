@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Dependencies point one way: common <- geometry <- io <- scene <- stereo <- edges, texture;
-# hand depends only on geometry; sim on scene (and hand, grasp file types).
+# hand depends only on geometry; grasp on hand, edges, texture (its file type alone on hand
+# and scene); sim on scene, hand and the grasp file type.
 add_subdirectory(common)
 add_subdirectory(geometry)
 add_subdirectory(io)
@@ -9,4 +10,5 @@ add_subdirectory(stereo)
 add_subdirectory(edges)
 add_subdirectory(texture)
 add_subdirectory(hand)
+add_subdirectory(grasp)
 add_subdirectory(sim)

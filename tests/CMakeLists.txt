@@ -15,6 +15,6 @@ function(ecvgrasp_test name)
 endfunction()
 
 add_subdirectory(testing)
-foreach(dir common geometry io scene stereo edges texture hand sim render app browser)
+foreach(dir common geometry io scene stereo edges texture hand grasp sim render app browser)
   add_subdirectory(${dir})
 endforeach()

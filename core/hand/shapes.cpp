@@ -60,6 +60,26 @@ std::vector<PlacedShape> PlaceHandShapes(const HandModel& model,
   return placed;
 }
 
+double LowestAbovePlane(const PlacedShape& placed, const Eigen::Vector4d& plane) {
+  const Eigen::Vector3d n = plane.head<3>();
+  const Eigen::Matrix3d r = placed.world_from_shape.linear();
+  const double centre = n.dot(placed.world_from_shape.translation()) + plane[3];
+  const CollisionShape& s = *placed.shape;
+  const double along_axis = std::abs(n.dot(r.col(2)));
+  switch (s.kind) {
+    case CollisionShape::Kind::kBox:
+      return centre -
+             (s.half_extents.x() * std::abs(n.dot(r.col(0))) +
+              s.half_extents.y() * std::abs(n.dot(r.col(1))) + s.half_extents.z() * along_axis);
+    case CollisionShape::Kind::kCapsule:
+      return centre - s.half_height * along_axis - s.radius;
+    case CollisionShape::Kind::kCylinder:
+      return centre - s.half_height * along_axis -
+             s.radius * std::sqrt(std::max(0.0, 1 - along_axis * along_axis));
+  }
+  return centre;
+}
+
 double SignedDistanceToHand(const std::vector<PlacedShape>& shapes,
                             const Eigen::Vector3d& p_in_world) {
   double d = std::numeric_limits<double>::infinity();

@@ -37,6 +37,10 @@ std::vector<PlacedShape> PlaceHandShapes(const HandModel& model,
                                          const Eigen::Isometry3d& world_from_hand,
                                          const JointVector& q);
 
+// Signed distance (m) of the shape's lowest point above the plane n.x + d = 0 (|n| = 1, "above"
+// = the side n points to): negative when the shape reaches below it. Exact (support function).
+double LowestAbovePlane(const PlacedShape& shape, const Eigen::Vector4d& plane);
+
 // Smallest signed distance from the point to any of the shapes (m; +inf for none).
 double SignedDistanceToHand(const std::vector<PlacedShape>& shapes,
                             const Eigen::Vector3d& p_in_world);

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+#include "core/grasp/surface_contacts.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/geometry/plane.h"
+
+namespace ecvgrasp {
+namespace {
+
+using Eigen::Vector3d;
+
+Vector3d ProjectPoint(const Vector3d& p, const Vector3d& o, const Vector3d& n) {
+  return p - (p - o).dot(n) * n;
+}
+
+// Half the extent of the surfling's length x width rectangle along unit `axis`.
+double HalfExtentAlong(const Surfling& s, const Vector3d& axis) {
+  return 0.5 * (s.length * std::abs(s.major_axis.dot(axis)) +
+                s.width * std::abs(s.minor_axis().dot(axis)));
+}
+
+// Whether another surfling of the surface lies beyond `s` against its outward direction
+// (within its footprint along the boundary): if none, `s` is a strip one surfling wide.
+bool HasInnerNeighbour(const Surfling& s, const Vector3d& inward, const Vector3d& axis,
+                       const Surface& surface, const std::vector<Surfling>& surflings) {
+  const double across = HalfExtentAlong(s, inward), along = HalfExtentAlong(s, axis);
+  for (SurflingId id : surface.surflings) {
+    if (id == s.id) continue;
+    const Vector3d d = surflings[id.value].centre - s.centre;
+    const double in = d.dot(inward);
+    if (in > 0.5 * across && in < 4 * across + 0.01 && std::abs(d.dot(axis)) < along + 0.005) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+SurfaceContacts ExtractSurfaceContacts(const Surface& surface,
+                                       const std::vector<Surfling>& surflings,
+                                       const SurfaceContactOptions& options) {
+  SurfaceContacts out;
+  out.surface = surface.id;
+  for (SurflingId id : surface.surflings) {
+    out.area += surflings[id.value].length * surflings[id.value].width;
+  }
+  std::vector<Vector3d> centres;
+  for (SurflingId id : surface.boundary_surflings) centres.push_back(surflings[id.value].centre);
+  const PlaneFit fit = FitPlane(centres);
+  if (fit.valid) {
+    out.plane_point = fit.centroid;
+    out.plane_normal = fit.normal.dot(surface.normal) < 0 ? Vector3d(-fit.normal) : fit.normal;
+  } else {
+    out.plane_point = surface.centroid;
+    out.plane_normal = surface.normal;
+  }
+  const Vector3d& o = out.plane_point;
+  const Vector3d& n = out.plane_normal;
+  for (SurflingId id : surface.boundary_surflings) {
+    const Surfling& s = surflings[id.value];
+    if (s.on_table || (options.skip_corners && s.corner)) continue;
+    Vector3d outward = s.boundary_direction - s.boundary_direction.dot(n) * n;
+    if (outward.norm() < 1e-9) continue;  // direction along the plane normal: no contact
+    outward.normalize();
+    SurfaceContact c;
+    c.surfling = id;
+    c.point = ProjectPoint(s.boundary_point, o, n);
+    c.normal = -outward;
+    c.axis = n.cross(outward).normalized();
+    c.half_length = HalfExtentAlong(s, c.axis);
+    c.confidence = s.confidence;
+    out.contacts.push_back(c);
+    if (options.strips && !HasInnerNeighbour(s, -outward, c.axis, surface, surflings)) {
+      // The far side: the outer edge mirrored through the centre along the direction.
+      const Vector3d centre = ProjectPoint(s.centre, o, n);
+      SurfaceContact far = c;
+      far.point = c.point - 2 * (c.point - centre).dot(outward) * outward;
+      far.normal = outward;
+      far.far_side = true;
+      out.contacts.push_back(far);
+    }
+  }
+  return out;
+}
+
+}  // namespace ecvgrasp

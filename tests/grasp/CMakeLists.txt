@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+ecvgrasp_test(grasp_file_test SOURCES grasp_file_test.cpp DEPS ecv_grasp_file)
+ecvgrasp_test(grasp_test SOURCES predicates_test.cpp ega_test.cpp collision_test.cpp DEPS ecv_grasp)
