@@ -102,6 +102,19 @@ std::string JsonTypeName(const Json& j) {
 Json ReadCheckedJsonFile(const std::filesystem::path& file) {
   try {
     return ReadJsonFile(file);
+  } catch (const InputError& e) {
+    if (!e.field().empty() || !std::filesystem::is_regular_file(file)) throw;
+    // A syntax error (a NaN literal, a missing comma): say where in the document it is.
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    PathTracker tracker;
+    Json::sax_parse(buffer.str(), &tracker);
+    if (!tracker.failed || tracker.error_path.empty()) throw;
+    std::string what = e.what();
+    const std::string prefix = e.where() + ": ";
+    if (what.compare(0, prefix.size(), prefix) == 0) what = what.substr(prefix.size());
+    throw InputError(e.where(), tracker.error_path, what);
   } catch (const nlohmann::json::out_of_range&) {
     // Only number overflow reaches here (ReadJsonFile maps syntax errors itself): find where.
     std::ifstream in(file, std::ios::binary);

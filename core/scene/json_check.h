@@ -15,7 +15,8 @@
 namespace ecvgrasp::internal {
 
 // Reads a JSON file like ReadJsonFile, and also turns number overflow (1e999, which JSON
-// parsers cannot represent) into an InputError naming the JSON path and the line.
+// parsers cannot represent) into an InputError naming the JSON path and the line; syntax
+// errors (a NaN literal) name the JSON path where parsing stopped as well.
 nlohmann::json ReadCheckedJsonFile(const std::filesystem::path& file);
 
 // A JSON value together with the file it came from and its path inside that file.
