@@ -42,6 +42,11 @@ void SimOptions::Check() const {
   if (!(close_speed_fraction > 0 && close_speed_fraction <= 1)) {
     Fail("close_speed_fraction", "must be in (0, 1]");
   }
+  if (!(grip_lead_deg > 0 && grip_lead_deg <= 45)) Fail("grip_lead_deg", "must be in (0, 45]");
+  NonNegative("servo_damping_time", servo_damping_time, "s");
+  if (!(two_finger_torque_share > 0 && two_finger_torque_share <= 1)) {
+    Fail("two_finger_torque_share", "must be in (0, 1]");
+  }
   Positive("stall_speed_deg", stall_speed_deg, "deg/s");
   Positive("stall_time", stall_time, "s");
   Positive("close_timeout", close_timeout, "s");

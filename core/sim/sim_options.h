@@ -25,10 +25,24 @@ struct SimOptions {
   int round_segments = 32;  // polygon sides of revolution solids' convex pieces
 
   // --- Protocol.
-  double open_extra_deg = 10.0;       // deg: start with proximal joints this much more open than
-                                      // the preshape (the paper: "opened a bit further")
-  double close_speed_fraction = 0.5;  // of each joint's maximum speed while closing
-  double stall_speed_deg = 3.0;       // deg/s: a closing joint below this speed is stalled
+  // deg: start with the proximal joints this much more open than the pre-shape (the distal
+  // ones compensate, keeping the pads' orientation). core/hand's grasp pre-shapes are already
+  // opened beyond the contacts (the paper's "opened a bit further"), hence 0.
+  double open_extra_deg = 0.0;
+  double close_speed_fraction = 1.0;  // of each joint's maximum speed while closing
+  // Joint servos (see core/sim/hand_body.h): a finger's reference leads its joint by at most
+  // this angle, so the stiffness is grip torque / lead and a blocked finger pushes with its
+  // grip torque; damping = stiffness x servo_damping_time.
+  double grip_lead_deg = 3.0;         // deg
+  double servo_damping_time = 0.002;  // s
+  // In the two-finger mode fingers 1 and 3 together form the jaw opposite the thumb, so each
+  // gets this fraction of its maximum torque and the two jaws push equally (with the full
+  // torque each, the pair would shove the object and the thumb back to its joint limit).
+  double two_finger_torque_share = 0.5;
+  // The distal joints close too (curling fingers) instead of keeping each distal link
+  // parallel to the approach (SDHLibrary's parallel grip: the pads meet the surface squarely).
+  bool curl_distal = false;
+  double stall_speed_deg = 3.0;    // deg/s: a closing joint below this speed is stalled
   double stall_time = 0.06;        // s: all closing joints stalled this long = stable (if contact)
   double close_timeout = 2.5;      // s: closing longer than this without a stable grasp = miss
   double start_clearance = 0.0;    // m: a hand part nearer than this to the table or an object
@@ -53,6 +67,11 @@ struct SimOptions {
     v("round_segments", round_segments, "sides of revolution solids' convex pieces");
     v("open_extra_deg", open_extra_deg, "deg: extra opening of the start pose");
     v("close_speed_fraction", close_speed_fraction, "of max joint speed while closing");
+    v("grip_lead_deg", grip_lead_deg, "deg: servo reference lead (stiffness = torque / lead)");
+    v("servo_damping_time", servo_damping_time, "s: servo damping / stiffness");
+    v("two_finger_torque_share", two_finger_torque_share,
+      "fraction of max torque for fingers 1 and 3 in two-finger grasps");
+    v("curl_distal", curl_distal, "distal joints close too (else they keep the pads square)");
     v("stall_speed_deg", stall_speed_deg, "deg/s: stalled joint speed");
     v("stall_time", stall_time, "s: stalled this long = stable");
     v("close_timeout", close_timeout, "s: no stable grasp by then = miss");

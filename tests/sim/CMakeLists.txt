@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: MIT
 ecvgrasp_test(sim_physics_test SOURCES collision_geometry_test.cpp frames_test.cpp scene_physics_test.cpp
               DEPS ecv_sim)
+ecvgrasp_test(sim_trial_test SOURCES trial_test.cpp trial_runner_test.cpp DEPS ecv_sim)
