@@ -4,6 +4,9 @@
 #include <fmt/format.h>
 #include <tiffio.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
@@ -43,13 +46,23 @@ cv::Mat ReadColourImage(const std::filesystem::path& file, const std::string& fi
 }
 
 void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
-  bool ok = false;
+  // Encoded in memory and written here: libpng reports a failed write on stderr itself ("libpng
+  // error: ..."), a second line beside ours; in memory it cannot fail that way, and the write's
+  // own error (a full disk) gets our one line.
+  std::vector<unsigned char> png;
   try {
-    ok = cv::imwrite(file.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 6});
+    if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 6})) {
+      throw WorkError(fmt::format("{}: cannot encode PNG", file.string()));
+    }
   } catch (const cv::Exception& e) {
-    throw WorkError(fmt::format("{}: cannot write PNG: {}", file.string(), e.what()));
+    throw WorkError(fmt::format("{}: cannot encode PNG: {}", file.string(), e.what()));
   }
-  if (!ok) throw WorkError(fmt::format("{}: cannot write PNG", file.string()));
+  std::ofstream out(file, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  out.close();
+  if (!out) {
+    throw WorkError(fmt::format("{}: cannot write PNG ({})", file.string(), std::strerror(errno)));
+  }
 }
 
 void WriteFloatTiff(const std::filesystem::path& file, const cv::Mat& image) {
