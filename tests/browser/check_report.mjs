@@ -1,17 +1,41 @@
 // SPDX-License-Identifier: MIT
 // Opens a report's index.html and its scene pages from file:// in Debian's headless Chromium
-// and fails (exit 1) on: a console error, a page error, a request that is not file://, an image
-// that did not load, a layer button that shows nothing, or markup injected from scene strings.
-// Usage: node check_report.mjs <index.html> [<expected literal title text>]
+// and fails (exit 1, one "FAIL ..." line per problem on stderr) on:
+//   - a console error, a page error, a dialog, a request that is not file://, an image that did
+//     not load, a layer button that shows nothing, arrow keys that do not step;
+//   - an index that does not list every scene: fewer than --scenes N, fewer than the scene
+//     folders beside it, or fewer than its own "N scene(s)" line says;
+//   - layer images that are not the layers' own: two layers showing the same file or the same
+//     pixels, or a layer other than "left" showing the stereo pair's left.png or right.png;
+//   - a scene page without its Configuration section (the options of every stage as JSON, equal
+//     to options.json) or without its machine-readable files (hierarchy.json with the seven
+//     hierarchy keys, calib.yml, options.json) linked and present;
+//   - markup that does not belong to the report: inline scripts, on* event attributes, elements
+//     of class "injected"; with --literal TEXT, TEXT must show literally in the index's scene
+//     table and in each scene page's title, heading and category line.
+// Usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT]
 import { chromium } from 'playwright-core';
+import crypto from 'node:crypto';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 
-const [indexPath, expectLiteral] = process.argv.slice(2);
-if (!indexPath || !fs.existsSync(indexPath)) {
-  console.error(`usage: node check_report.mjs <index.html>; not found: ${indexPath}`);
+const args = process.argv.slice(2);
+const indexPath = args[0];
+let expectScenes = null;
+let expectLiteral = null;
+for (let i = 1; i < args.length; i += 2) {
+  if (args[i] === '--scenes') expectScenes = Number(args[i + 1]);
+  else if (args[i] === '--literal') expectLiteral = args[i + 1];
+  else {
+    console.error(`usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT]; unknown ${args[i]}`);
+    process.exit(2);
+  }
+}
+if (!indexPath || !fs.existsSync(indexPath) ||
+    (expectScenes !== null && !(Number.isInteger(expectScenes) && expectScenes > 0))) {
+  console.error(`usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT]; index: ${indexPath}`);
   process.exit(2);
 }
 const problems = [];
@@ -36,24 +60,67 @@ async function brokenImages() {
     .filter((i) => !(i.complete && i.naturalWidth > 0)).map((i) => i.getAttribute('src')));
 }
 
-await page.goto(pathToFileURL(path.resolve(indexPath)).href, { waitUntil: 'load' });
+// Markup no report template writes: inline scripts, event-handler attributes, the marker class
+// of the browser test's hostile scene strings.
+async function foreignMarkup(where) {
+  const found = await page.evaluate(() => {
+    const out = [];
+    for (const s of document.querySelectorAll('script:not([src])')) out.push(`inline script "${s.textContent.slice(0, 40)}"`);
+    for (const el of document.querySelectorAll('*')) {
+      for (const a of el.attributes) {
+        if (a.name.toLowerCase().startsWith('on')) out.push(`<${el.tagName.toLowerCase()} ${a.name}=...>`);
+      }
+      if (el.classList.contains('injected')) out.push(`<${el.tagName.toLowerCase()} class="injected">`);
+    }
+    return out;
+  });
+  for (const f of found) problems.push(`${where}: markup from outside the templates: ${f}`);
+}
+
+function sha1(file) {
+  return crypto.createHash('sha1').update(fs.readFileSync(file)).digest('hex');
+}
+
+const indexUrl = pathToFileURL(path.resolve(indexPath)).href;
+await page.goto(indexUrl, { waitUntil: 'load' });
 const links = await page.$$eval('#scenes a[href$="index.html"]', (as) => [...new Set(as.map((a) => a.href))]);
 if (links.length === 0) problems.push('index.html lists no scene pages');
 for (const src of await brokenImages()) problems.push(`index: image not loaded: ${src}`);
-if (expectLiteral) {
-  const text = await page.textContent('body');
-  if (!text.includes(expectLiteral)) problems.push(`index: literal text not shown: ${expectLiteral}`);
-  const injected = await page.$$('#scenes script, #scenes b.injected, #scenes img[onerror]');
-  if (injected.length > 0) problems.push('index: markup from a scene string was injected');
+await foreignMarkup('index');
+// Every scene: as many as the caller expects, every scene folder beside the index, and as many
+// as the index's own count says.
+if (expectScenes !== null && links.length !== expectScenes) {
+  problems.push(`index lists ${links.length} of ${expectScenes} scenes`);
 }
+const scenesDir = path.join(path.dirname(path.resolve(indexPath)), 'scenes');
+const listed = new Set(links.map((l) => path.resolve(fileURLToPath(l))));
+if (fs.existsSync(scenesDir)) {
+  for (const d of fs.readdirSync(scenesDir)) {
+    const p = path.join(scenesDir, d, 'index.html');
+    if (fs.existsSync(p) && !listed.has(p)) problems.push(`index does not list the scene page scenes/${d}/index.html`);
+  }
+}
+const countLine = await page.textContent('header .sub').catch(() => '');
+const stated = /(\d+) scene\(s\)/.exec(countLine || '');
+if (!stated) problems.push('index: no "N scene(s)" count in its header');
+else if (Number(stated[1]) !== links.length) problems.push(`index says ${stated[1]} scene(s) but lists ${links.length}`);
+if (expectLiteral) {
+  const text = await page.textContent('#scenes');
+  if (!text.includes(expectLiteral)) problems.push(`index: literal text not shown in the scene table: ${expectLiteral}`);
+}
+
+const kHierarchyKeys = ['primitives2d', 'segments3d', 'contours', 'contour_pairs', 'texlets', 'surflings', 'surfaces'];
 
 let layersChecked = 0;
 for (const link of links) {
   await page.goto(link, { waitUntil: 'load' });
+  const pageFile = fileURLToPath(link);
+  const pageDir = path.dirname(pageFile);
   for (const id of ['#img-left', '#img-right']) {
     const ok = await page.$eval(id, (i) => i.complete && i.naturalWidth > 0).catch(() => false);
     if (!ok) problems.push(`${link}: stereo image ${id} not loaded`);
   }
+  await foreignMarkup(link);
   const buttons = await page.$$('[data-layer]');
   if (buttons.length === 0) problems.push(`${link}: no layer buttons`);
   for (const b of buttons) {
@@ -66,6 +133,72 @@ for (const link of links) {
     if (!img) problems.push(`${link}: layer ${id} not shown or its image did not load`);
     else layersChecked++;
   }
+  // Each layer shows its own image: distinct files with distinct pixels; only the "left" layer
+  // may show the stereo pair's left image.
+  const layerImages = await page.$$eval('.layer', (ls) => ls.map((l) => ({
+    id: l.id.replace(/^layer-/, ''), src: l.querySelector('img') ? l.querySelector('img').src : '' })));
+  const pairFiles = ['left.png', 'right.png'].map((f) => path.join(pageDir, f));
+  const byFile = new Map();
+  const byHash = new Map();
+  for (const { id, src } of layerImages) {
+    if (!src.startsWith('file://')) { problems.push(`${link}: layer ${id} has no image file`); continue; }
+    const file = fileURLToPath(src);
+    if (id !== 'left' && pairFiles.includes(file)) problems.push(`${link}: layer ${id} shows the stereo image ${path.basename(file)}, not its own`);
+    if (byFile.has(file)) problems.push(`${link}: layers ${byFile.get(file)} and ${id} show the same file ${path.basename(file)}`);
+    byFile.set(file, id);
+    if (!fs.existsSync(file)) continue;  // reported as not loaded above
+    const h = sha1(file);
+    if (byHash.has(h)) problems.push(`${link}: layers ${byHash.get(h)} and ${id} show identical pixels`);
+    byHash.set(h, id);
+  }
+  if (layerImages.length !== buttons.length) problems.push(`${link}: ${buttons.length} layer buttons but ${layerImages.length} layer panels`);
+
+  // The Configuration section: every stage's options, the same as options.json.
+  const config = await page.evaluate(() => {
+    const s = document.querySelector('section#config');
+    if (!s) return null;
+    const h = s.querySelector('h2');
+    const pre = s.querySelector('pre');
+    return { heading: h ? h.textContent.trim() : '', json: pre ? pre.textContent : null };
+  });
+  let configJson = null;
+  if (!config) problems.push(`${link}: no Configuration section`);
+  else {
+    if (config.heading !== 'Configuration') problems.push(`${link}: the configuration section's heading is "${config.heading}"`);
+    try {
+      configJson = JSON.parse(config.json);
+      const stages = Object.keys(configJson);
+      if (stages.length === 0 || !stages.every((s) => configJson[s] && typeof configJson[s] === 'object' && Object.keys(configJson[s]).length > 0)) {
+        problems.push(`${link}: the Configuration section does not list every stage's options`);
+      }
+    } catch (e) {
+      problems.push(`${link}: the Configuration section holds no JSON options (${e.message})`);
+    }
+  }
+  // The machine-readable files beside the page: linked, present, readable.
+  const hrefs = await page.$$eval('a[href]', (as) => as.map((a) => a.getAttribute('href')));
+  for (const f of ['hierarchy.json', 'calib.yml', 'options.json']) {
+    const file = path.join(pageDir, f);
+    if (!hrefs.includes(f)) problems.push(`${link}: no link to ${f}`);
+    if (!fs.existsSync(file)) { problems.push(`${link}: ${f} is missing`); continue; }
+    const text = fs.readFileSync(file, 'utf8');
+    if (f === 'hierarchy.json') {
+      try {
+        const h = JSON.parse(text);
+        for (const k of kHierarchyKeys) if (!(k in h)) problems.push(`${link}: hierarchy.json has no key ${k}`);
+      } catch (e) { problems.push(`${link}: hierarchy.json is not JSON (${e.message})`); }
+    } else if (f === 'options.json') {
+      try {
+        const o = JSON.parse(text);
+        if (configJson && JSON.stringify(o) !== JSON.stringify(configJson)) {
+          problems.push(`${link}: options.json differs from the Configuration section`);
+        }
+      } catch (e) { problems.push(`${link}: options.json is not JSON (${e.message})`); }
+    } else if (!/^%YAML/.test(text) || !text.includes('P2')) {
+      problems.push(`${link}: calib.yml is not an OpenCV calibration with P1/P2`);
+    }
+  }
+
   // Keyboard stepping moves to the next layer.
   if (buttons.length > 1) {
     await buttons[0].click();
@@ -74,8 +207,14 @@ for (const link of links) {
     if (second !== 'true') problems.push(`${link}: ArrowDown did not select the next layer`);
   }
   if (expectLiteral) {
-    const text = await page.textContent('header');
-    if (!text.includes(expectLiteral)) problems.push(`${link}: literal scene name not shown`);
+    const shown = await page.evaluate(() => ({
+      title: document.title,
+      heading: (document.querySelector('header h1') || {}).textContent || '',
+      category: (document.querySelector('header .sub') || {}).textContent || '',
+    }));
+    for (const [where, text] of Object.entries(shown)) {
+      if (!text.includes(expectLiteral)) problems.push(`${link}: literal scene string not shown in the ${where} line`);
+    }
   }
 }
 await context.close();
@@ -85,3 +224,4 @@ if (problems.length > 0) {
   process.exit(1);
 }
 console.log(`ok: ${links.length} scene page(s), ${layersChecked} layer(s) shown, no console errors`);
+

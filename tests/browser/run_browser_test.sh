@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# CTest entry: builds the demo report and a report of a scene whose name carries HTML, then
-# checks both in headless Chromium. Usage: run_browser_test.sh <ecvgrasp binary> <scratch dir>
+# CTest entry: builds the demo report and a report of a scene whose name carries HTML, checks
+# both in headless Chromium, then checks that the checker itself fails on edited copies of
+# them: each edit breaks one thing the checker promises to catch, and the checker must exit 1
+# naming it. Usage: run_browser_test.sh <ecvgrasp binary> <scratch dir>
 set -euo pipefail
 bin="$1"; scratch="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+scenes="$(cd "$here/../../scenes" && pwd)"
 rm -rf "$scratch"; mkdir -p "$scratch"
+demo_scenes="$(ls "$scenes/demo"/*.json | wc -l)"
 index="$("$bin" demo --out "$scratch/demo" --set render.spp=1 | tail -n 1)"
-node "$here/check_report.mjs" "$index"
+node "$here/check_report.mjs" "$index" --scenes "$demo_scenes"
 
 # A scene name and category with markup must show literally and inject nothing.
-scenes="$(cd "$here/../../scenes" && pwd)"
 mkdir -p "$scratch/evil/objects"
 cp -r "$scenes/objects/." "$scratch/evil/objects/"
 first="$(ls "$scenes/demo"/*.json | head -n 1)"
@@ -23,5 +26,89 @@ node -e '
   for (const o of s.objects) if (typeof o.model === "string") o.model = fix(o.model);
   fs.writeFileSync(process.argv[3], JSON.stringify(s, null, 1));
 ' "$first" "$name" "$scratch/evil/scene.json"
-index="$("$bin" report "$scratch/evil/scene.json" --out "$scratch/evil-report" --set render.spp=1 | tail -n 1)"
-node "$here/check_report.mjs" "$index" '<script>alert(1)</script>'
+evil="$("$bin" report "$scratch/evil/scene.json" --out "$scratch/evil-report" --set render.spp=1 | tail -n 1)"
+node "$here/check_report.mjs" "$evil" --scenes 1 --literal '<script>alert(1)</script>'
+
+# The checker must fail on each edited report. `edit <case> <report> <node script> [args]`
+# copies the report to $scratch/edited/<case> and runs the script on the copy (arguments: the
+# copy's folder, then args), and
+# `expect_fail <case> <pattern> <checker args...>` asserts exit code 1 and a FAIL line matching
+# the pattern.
+edit() {
+  local case="$1" from="$2" script="$3"; shift 3
+  rm -rf "$scratch/edited/$case"; mkdir -p "$scratch/edited"
+  cp -r "$from" "$scratch/edited/$case"
+  node -e "$script" "$scratch/edited/$case" "$@"
+}
+expect_fail() {
+  local case="$1" pattern="$2"; shift 2
+  local code=0
+  node "$here/check_report.mjs" "$scratch/edited/$case/index.html" "$@" \
+    >"$scratch/edited/$case.out" 2>"$scratch/edited/$case.err" || code=$?
+  if [[ "$code" != 1 ]]; then
+    echo "checker exited $code, not 1, on the edited report '$case':" >&2
+    cat "$scratch/edited/$case.err" >&2
+    exit 1
+  fi
+  if ! grep -Eq "^FAIL .*$pattern" "$scratch/edited/$case.err"; then
+    echo "checker failed on '$case' but not for the edit (no FAIL line matching '$pattern'):" >&2
+    cat "$scratch/edited/$case.err" >&2
+    exit 1
+  fi
+  echo "ok: the checker rejects the edited report '$case'"
+}
+# Helpers for the edit scripts: the scene pages of a report copy.
+pages='const fs = require("fs"), path = require("path"); const dir = process.argv[1];
+  const pages = fs.readdirSync(path.join(dir, "scenes")).map((d) => path.join(dir, "scenes", d, "index.html"));
+  const edit = (file, f) => fs.writeFileSync(file, f(fs.readFileSync(file, "utf8")));'
+demo="$(dirname "$index")"
+evil_dir="$(dirname "$evil")"
+
+# 1. The index lists 1 of the 4 scenes (rows removed, its count line edited to match).
+edit index-one-scene "$demo" "$pages"'
+  edit(path.join(dir, "index.html"), (s) => {
+    let seen = 0;
+    s = s.replace(/<tr>\s*<td><a href="scenes\/[\s\S]*?<\/tr>/g, (row) => (seen++ === 0 ? row : ""));
+    return s.replace(/\d+ scene\(s\)/, "1 scene(s)");
+  });'
+expect_fail index-one-scene "lists 1 of $demo_scenes scenes" --scenes "$demo_scenes"
+# ... and without the expected count, the scene folders it does not list give it away.
+expect_fail index-one-scene "does not list the scene page"
+
+# The page edits below use the one-scene report (a Chromium pass over it is quick).
+# 2. Every layer image points at the page's left.png.
+edit layers-all-left "$evil_dir" "$pages"'
+  for (const p of pages) edit(p, (s) => s.replace(/src="layers\/[^"]+\.png"/g, "src=\"left.png\""));'
+expect_fail layers-all-left "shows the stereo image left.png" --scenes 1
+
+# 2b. Every layer file replaced by a copy of one layer (same pixels under different names).
+edit layers-same-pixels "$evil_dir" "$pages"'
+  for (const p of pages) {
+    const layers = path.join(path.dirname(p), "layers");
+    const files = fs.readdirSync(layers);
+    for (const f of files) fs.copyFileSync(path.join(layers, files[0]), path.join(layers, f));
+  }'
+expect_fail layers-same-pixels "show identical pixels" --scenes 1
+
+# 3. A scene page without its Configuration section.
+edit no-configuration "$evil_dir" "$pages"'
+  edit(pages[0], (s) => s.replace(/<section id="config">[\s\S]*?<\/section>/, ""));'
+expect_fail no-configuration "no Configuration section" --scenes 1
+
+# 4. A scene page whose machine-readable files are gone (links kept).
+edit no-machine-readable "$evil_dir" "$pages"'
+  for (const f of ["hierarchy.json", "options.json", "calib.yml"]) fs.rmSync(path.join(path.dirname(pages[0]), f));'
+expect_fail no-machine-readable "hierarchy.json is missing" --scenes 1
+
+# 4b. ... and one whose links to them are gone (files kept).
+edit no-machine-readable-links "$evil_dir" "$pages"'
+  edit(pages[0], (s) => s.replace(/<p class="hint">Machine-readable[\s\S]*?<\/p>/, ""));'
+expect_fail no-machine-readable-links "no link to options.json" --scenes 1
+
+# 5. Raw markup in the hostile scene page's category line (the scene strings unescaped there).
+edit raw-category "$evil_dir" "$pages"'
+  const raw = process.argv[2];
+  edit(pages[0], (s) => s.replace(/(<div class="sub">)[^·]*·/, (m, open) => open + raw + " ·"));' \
+  "$name"
+expect_fail raw-category "category line|markup from outside the templates|dialog opened" \
+  --scenes 1 --literal '<script>alert(1)</script>'
