@@ -2,8 +2,10 @@
 // End-to-end tests of the ecvgrasp executable: help, exit codes, error lines, the output
 // contract of `render`, byte-for-byte determinism, and that bad input leaves nothing behind.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -114,25 +116,34 @@ TEST(Cli, RenderWritesTheOutputContractDeterministically) {
   EXPECT_NE(Slurp(a / "left.png"), Slurp(dir / "c" / "left.png"));
 }
 
-// The malformed scene and model files of tests/data/malformed/ (listed with the field each
-// must name in cases.json): exit code 2, one line naming the file and the field, no output.
+// The malformed scene and model files of tests/data/malformed/ (listed with the field and the
+// reason each must name in cases.json), given to every command that reads a scene: exit code 2,
+// one line "<offending file>: <field>: <reason>", no output.
 TEST(Cli, MalformedScenesAreExitTwoNamingFileAndFieldWithNoOutput) {
   const fs::path data = testing::SourceDir() / "tests" / "data" / "malformed";
   const nlohmann::json cases = nlohmann::json::parse(Slurp(data / "cases.json"));
   ASSERT_GE(cases.size(), 12u);
   const fs::path dir = testing::ScratchDir();
   int i = 0;
-  for (const auto& c : cases) {
-    const fs::path out = dir / ("out" + std::to_string(i++));
-    const fs::path scene = data / c.at("file").get<std::string>();
-    const auto r = RunEcvgrasp("render " + Quote(scene) + " --out " + Quote(out));
-    SCOPED_TRACE(scene.string());
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_EQ(Lines(r.err), 1) << r.err;
-    const std::string named = c.value("offending_file", scene.filename().string());
-    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(c.at("field_substring").get<std::string>()), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(out));
+  for (const char* command : {"render", "analyze", "report"}) {
+    for (const auto& c : cases) {
+      const fs::path out = dir / ("out" + std::to_string(i++));
+      const fs::path scene = data / c.at("file").get<std::string>();
+      const auto r =
+          RunEcvgrasp(std::string(command) + " " + Quote(scene) + " --out " + Quote(out));
+      SCOPED_TRACE(std::string(command) + " " + scene.string());
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_EQ(Lines(r.err), 1) << r.err;
+      const std::string named =
+          fs::path(c.value("offending_file", scene.filename().string())).filename().string();
+      const size_t at = r.err.find(named + ": " + c.at("field_substring").get<std::string>());
+      EXPECT_NE(at, std::string::npos) << r.err;
+      if (at != std::string::npos) {
+        EXPECT_NE(r.err.find(c.at("what_substring").get<std::string>(), at), std::string::npos)
+            << r.err;
+      }
+      EXPECT_FALSE(fs::exists(out));
+    }
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0)
       << "a failed run left something behind in " << dir;
@@ -245,6 +256,13 @@ TEST(Cli, AnalyzeWritesEveryHierarchyKeyDeterministicallyAndHonoursSet) {
 namespace ecvgrasp {
 namespace {
 
+// The ten layers of the two branches, and the three ground-truth layers a real pair cannot have.
+const char* const kBranchLayers[] = {
+    "edges-primitives-left", "edges-primitives-right", "edges-segments",  "edges-contours",
+    "edges-contour-pairs",   "texture-disparity",      "texture-texlets", "texture-surflings",
+    "texture-surfaces",      "texture-boundaries"};
+const char* const kGroundTruthLayers[] = {"gt-depth", "gt-ids", "gt-normals"};
+
 TEST(Cli, ReportOfARealPairHasEveryBranchLayerAndNoGroundTruth) {
   const fs::path dir = testing::ScratchDir();
   const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " +
@@ -257,11 +275,120 @@ TEST(Cli, ReportOfARealPairHasEveryBranchLayerAndNoGroundTruth) {
   ASSERT_EQ(rep.exit_code, 0) << rep.err;
   const fs::path page_dir = dir / "report" / "scenes" / "capture-left";
   ASSERT_TRUE(fs::exists(page_dir / "index.html"));
-  EXPECT_FALSE(fs::exists(page_dir / "layers" / "gt-depth.png"));
-  for (const char* layer : {"edges-contours", "texture-surfaces", "texture-disparity"}) {
-    EXPECT_TRUE(fs::exists(page_dir / "layers" / (std::string(layer) + ".png"))) << layer;
+  const std::string page = Slurp(page_dir / "index.html");
+  for (const char* layer : kBranchLayers) {
+    const std::string file = std::string("layers/") + layer + ".png";
+    EXPECT_TRUE(fs::exists(page_dir / file)) << layer;
+    EXPECT_NE(page.find("data-layer=\"" + std::string(layer) + "\""), std::string::npos) << layer;
+    EXPECT_NE(page.find("src=\"" + file + "\""), std::string::npos) << layer;
   }
+  for (const char* layer : kGroundTruthLayers) {
+    EXPECT_FALSE(fs::exists(page_dir / "layers" / (std::string(layer) + ".png"))) << layer;
+    EXPECT_EQ(page.find("data-layer=\"" + std::string(layer) + "\""), std::string::npos) << layer;
+  }
+  EXPECT_FALSE(fs::exists(page_dir / "gt")) << "a real pair has no ground truth to write";
   EXPECT_NE(Slurp(dir / "report" / "index.html").find("real pair"), std::string::npos);
+}
+
+// The same scene's page has every layer, ground truth included (the real-pair test above would
+// pass on a report without ground-truth layers at all otherwise).
+TEST(Cli, ReportOfASceneHasEveryBranchAndGroundTruthLayer) {
+  const fs::path dir = testing::ScratchDir();
+  const auto rep = RunEcvgrasp("report " + Quote(FirstDemoScene()) + " --out " +
+                               Quote(dir / "report") + " --set render.spp=1");
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  int pages = 0;
+  for (const auto& e : fs::directory_iterator(dir / "report" / "scenes")) {
+    ++pages;
+    for (const char* layer : kBranchLayers) {
+      EXPECT_TRUE(fs::exists(e.path() / "layers" / (std::string(layer) + ".png"))) << layer;
+    }
+    for (const char* layer : kGroundTruthLayers) {
+      EXPECT_TRUE(fs::exists(e.path() / "layers" / (std::string(layer) + ".png"))) << layer;
+    }
+  }
+  EXPECT_EQ(pages, 1);
+}
+
+// analyze on a real pair (the rendered pair read back from disk) succeeds and gives the same
+// hierarchy as analysing the scene itself: the PNGs are lossless and calib.yml keeps every
+// number the analysis uses.
+TEST(Cli, AnalyzeOfARealPairSucceedsAndMatchesTheScene) {
+  const fs::path dir = testing::ScratchDir();
+  const std::string scene = Quote(FirstDemoScene());
+  ASSERT_EQ(RunEcvgrasp("render " + scene + " --out " + Quote(dir / "pair") + " --set render.spp=1")
+                .exit_code,
+            0);
+  const fs::path pair = dir / "pair";
+  const auto a = RunEcvgrasp("analyze --left " + Quote(pair / "left.png") + " --right " +
+                             Quote(pair / "right.png") + " --calib " + Quote(pair / "calib.yml") +
+                             " --out " + Quote(dir / "real"));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.err.find("error"), std::string::npos) << a.err;
+  const auto b =
+      RunEcvgrasp("analyze " + scene + " --out " + Quote(dir / "scene") + " --set render.spp=1");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const nlohmann::json real = nlohmann::json::parse(Slurp(dir / "real" / "hierarchy.json"));
+  const nlohmann::json rendered = nlohmann::json::parse(Slurp(dir / "scene" / "hierarchy.json"));
+  for (const char* key : {"primitives2d", "segments3d", "contours", "contour_pairs", "texlets",
+                          "surflings", "surfaces"}) {
+    ASSERT_TRUE(real.contains(key)) << key;
+    EXPECT_FALSE(real[key].empty()) << key;
+    EXPECT_EQ(real[key], rendered[key]) << key << " differs between the pair and the scene";
+  }
+  EXPECT_TRUE(fs::exists(dir / "real" / "options.json"));
+}
+
+// A --out folder that ecvgrasp did not write is never replaced: exit 2, one line naming --out,
+// the user's files untouched and nothing left beside the folder.
+TEST(Cli, ForeignOutFolderIsRefusedAndKept) {
+  const fs::path dir = testing::ScratchDir();
+  fs::create_directories(dir / "mine");
+  std::ofstream(dir / "mine" / "thesis.tex") << "precious";
+  for (const std::string& command : {std::string("render ") + Quote(FirstDemoScene()),
+                                     std::string("analyze ") + Quote(FirstDemoScene()),
+                                     std::string("report ") + Quote(FirstDemoScene())}) {
+    const auto r = RunEcvgrasp(command + " --out " + Quote(dir / "mine") + " --set render.spp=1");
+    SCOPED_TRACE(command);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("mine"), std::string::npos) << r.err;
+    EXPECT_EQ(Slurp(dir / "mine" / "thesis.tex"), "precious");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir / "mine"), fs::directory_iterator()), 1);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1)
+        << "something was left beside the refused folder";
+  }
+}
+
+// A failure during work (here: the output cannot be written, as on a full disk) is exit code 1
+// with one line saying what failed, and leaves no output behind. The shell caps the size of any
+// file the process writes (ulimit -f, in KiB) and ignores SIGXFSZ, so writes beyond the cap fail
+// with EFBIG as they would with ENOSPC.
+TEST(Cli, FailureDuringWorkIsExitOneWithNoOutput) {
+  const fs::path dir = testing::ScratchDir();
+  const fs::path out = dir / "out";
+  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 64; exec " +
+                          Quote(testing::EcvgraspBinary()) + " render " + Quote(FirstDemoScene()) +
+                          " --out " + Quote(out) + " --set render.spp=1\" 2>" +
+                          Quote(dir / "stderr.txt") + " >/dev/null </dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal";
+  const std::string err = Slurp(dir / "stderr.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+  // Progress lines ("ecvgrasp: ...") come first; the error is one line, the last, and nothing
+  // else (a library's own message) is printed.
+  std::vector<std::string> lines;
+  std::stringstream in(err);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_FALSE(lines.empty());
+  for (const std::string& line : lines) EXPECT_EQ(line.rfind("ecvgrasp: ", 0), 0u) << err;
+  EXPECT_EQ(lines.back().rfind("ecvgrasp: error: ", 0), 0u) << err;
+  EXPECT_NE(lines.back().find("cannot write"), std::string::npos) << err;
+  EXPECT_EQ(err.find("error"), err.rfind("error")) << "more than one error line:\n" << err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1)
+      << "a failed run left something behind in " << dir;
 }
 
 }  // namespace

@@ -79,6 +79,23 @@ bool MidpointVisible(const Edge3D& e, const StereoFrame& frame) {
   return Seen(0.5 * (e.a + e.b), frame);
 }
 
+std::vector<Eigen::Vector3d> VisibleRimSamples(const Scene& scene, int object,
+                                               const StereoFrame& frame, double step) {
+  const SceneObject& can = scene.objects[object];
+  const Eigen::Isometry3d cam_from_object =
+      scene.rig.world_from_cam->inverse() * can.world_from_object;
+  const double r = can.shape.radius;
+  const int n = std::max(8, static_cast<int>(std::ceil(2 * M_PI * r / step)));
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    const Eigen::Vector3d p =
+        cam_from_object * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), can.shape.height / 2);
+    if (Seen(p, frame)) out.push_back(p);
+  }
+  return out;
+}
+
 std::pair<int, double> BestCover(const std::vector<Contour>& contours,
                                  const std::vector<Eigen::Vector3d>& samples, double tol) {
   int best = -1;

@@ -37,6 +37,11 @@ std::vector<Eigen::Vector3d> VisibleSamples(const Edge3D& e, const StereoFrame& 
 // Whether the edge's midpoint is seen by the left camera (not occluded, inside the image).
 bool MidpointVisible(const Edge3D& e, const StereoFrame& frame);
 
+// Points every `step` m along the top rim of a cylinder object (left camera frame) that the
+// left camera sees (as VisibleSamples).
+std::vector<Eigen::Vector3d> VisibleRimSamples(const Scene& scene, int object,
+                                               const StereoFrame& frame, double step = 0.002);
+
 // The contour that covers most samples (a contour point within `tol` m), and that fraction.
 std::pair<int, double> BestCover(const std::vector<Contour>& contours,
                                  const std::vector<Eigen::Vector3d>& samples, double tol);

@@ -120,7 +120,10 @@ TEST_F(EdgeScene, SegmentDepthMedianErrorAtMost2mm) {
   EXPECT_LT(gross, static_cast<long>(errors.size() / 10)) << gross << " segments off by > 2 cm";
 }
 
+// Every top edge with at least 10 visible samples has at least 4 segments on it, 90% of them
+// within 10 deg of the edge's direction; the camera sees at least six of the eight top edges.
 TEST_F(EdgeScene, TopEdgeDirectionsWithin10Deg) {
+  int checked = 0;
   for (int object = 0; object < 2; ++object) {
     for (const Edge3D& e : TopEdgesInCam(object)) {
       const Eigen::Vector3d dir = (e.b - e.a).normalized();
@@ -139,6 +142,7 @@ TEST_F(EdgeScene, TopEdgeDirectionsWithin10Deg) {
             object, angles.size(), Median(angles), Median(stereo_angles));
       }
       if (VisibleSamples(e).size() < 10) continue;
+      ++checked;
       ASSERT_GE(angles.size(), 4u) << "object " << object << ": too few segments on a top edge";
       const auto within =
           std::count_if(angles.begin(), angles.end(), [](double a) { return a < 10; });
@@ -146,6 +150,7 @@ TEST_F(EdgeScene, TopEdgeDirectionsWithin10Deg) {
           << "object " << object << ": median angle " << Median(angles) << " deg";
     }
   }
+  EXPECT_GE(checked, 6) << "the scene should show most top edges";
 }
 
 TEST_F(EdgeScene, EveryVisibleTopEdgeCoveredByOneContour) {
@@ -195,9 +200,15 @@ TEST_F(EdgeScene, OppositeTopEdgesOfABoxAreCoplanarAndCocoloured) {
   EXPECT_GE(pairs_checked, 1);
 }
 
+// Box A (yellow top, 12 cm tall) and box B (blue top, 9 cm): a top edge of one and a top
+// edge of the other are never a contour pair. Pairs the relation cannot judge (too close, too
+// far, collinear) are not pairs by construction, so at least four pairs of covering contours
+// must be ones the relation does judge, and each of those fails coplanarity (different heights)
+// or co-colority (different colours) at the relation options' own thresholds.
 TEST_F(EdgeScene, TopEdgesOfDifferentObjectsAreNotPaired) {
+  const RelationOptions options;
   const auto edges_a = TopEdgesInCam(0), edges_b = TopEdgesInCam(1);
-  int checked = 0;
+  int judged = 0;
   for (const Edge3D& ea : edges_a) {
     const auto [ca, fa] = BestCover(VisibleSamples(ea), 0.004);
     if (ca < 0 || fa < 0.5) continue;
@@ -208,15 +219,21 @@ TEST_F(EdgeScene, TopEdgesOfDifferentObjectsAreNotPaired) {
       const Contour& b = result_->contours[cb];
       ASSERT_EQ(ContourObject(a, *frame_), 0);
       ASSERT_EQ(ContourObject(b, *frame_), 1);
-      ++checked;
-      const ContourRelation r = EvaluatePair(a, b, frame_->rig, RelationOptions{});
-      std::printf("box A / box B top edges: coplanarity %.1f deg, facing colours Delta E %.1f\n",
-                  r.coplanarity_angle * 180 / kPi, r.colour_distance);
-      EXPECT_FALSE(!r.degenerate && r.coplanar && r.cocoloured) << a << "\n" << b;
-      EXPECT_FALSE(HasPair(result_->contour_pairs, a.id.value, b.id.value));
+      EXPECT_FALSE(HasPair(result_->contour_pairs, a.id.value, b.id.value)) << a << "\n" << b;
+      const ContourRelation r = EvaluatePair(a, b, frame_->rig, options);
+      std::printf(
+          "box A / box B top edges: %s, coplanarity %.1f deg, facing colours Delta E %.1f\n",
+          r.degenerate ? "degenerate" : "judged", r.coplanarity_angle * 180 / kPi,
+          r.colour_distance);
+      if (r.degenerate) continue;
+      ++judged;
+      EXPECT_TRUE(r.coplanarity_angle * 180 / kPi > options.max_coplanarity_angle ||
+                  r.colour_distance > options.max_colour_distance)
+          << a << "\n"
+          << b;
     }
   }
-  EXPECT_GE(checked, 4);
+  EXPECT_GE(judged, 4);
 }
 
 TEST_F(EdgeScene, HierarchyJsonHasTheFourKeys) {

@@ -102,3 +102,83 @@ TEST(Matching, DisparityOutsideTheWorkingVolumeIsNotMatched) {
 
 }  // namespace
 }  // namespace ecvgrasp
+
+namespace ecvgrasp {
+namespace {
+
+// A vertical i1D primitive as extraction would give it (confident, grey-yellow step).
+EdgePrimitive2D Vertical(double x, double y, double phase = 0.0) {
+  EdgePrimitive2D p;
+  p.position = {x, y};
+  p.orientation = kPi / 2;
+  p.phase = phase;
+  p.amplitude = 0.5;
+  p.coherence = 1;
+  p.confidence = 1;
+  p.length = 6;
+  p.kind = IntrinsicDimension::kI1D;
+  p.colour_left = {0.2f, 0.2f, 0.2f};
+  p.colour_middle = {0.5f, 0.45f, 0.15f};
+  p.colour_right = {0.8f, 0.7f, 0.1f};
+  return p;
+}
+
+MatchingOptions Isolated() {
+  MatchingOptions o;
+  o.min_support = 0;  // single primitives: no neighbourhood to support them
+  return o;
+}
+
+// A repeated pattern: identical stripes every 30 px in both images (left 100-220 px, right
+// 20-200 px). Every left stripe has two or more right stripes in the disparity range (24-120
+// px) that match equally well, so the ratio test must leave them all unmatched rather than
+// guess. A stripe with one candidate is matched.
+TEST(Matching, RepeatedPatternIsLeftUnmatchedByTheRatioTest) {
+  std::vector<EdgePrimitive2D> left, right;
+  for (int i = 0; i < 5; ++i) left.push_back(Vertical(100 + 30 * i, 128));
+  for (int i = 0; i < 7; ++i) right.push_back(Vertical(20 + 30 * i, 128));
+  EXPECT_TRUE(MatchPrimitives(left, right, SmallRig(), Isolated()).empty());
+  const auto one = MatchPrimitives({left[0]}, {right[1]}, SmallRig(), Isolated());
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_NEAR(one[0].disparity, 50, 1e-9);
+}
+
+// One left primitive, two right candidates 30 px apart in disparity whose phases differ from the
+// left one's by 0.2 and 0.25 rad: costs 0.4 and 0.5 (phase_weight 1 per 0.5 rad), a ratio of
+// 0.8. The default ratio (0.7) rejects the match; 0.85 accepts the better candidate; a worse
+// second candidate (0.6 rad: cost 1.2, ratio 0.33) is accepted by the default.
+TEST(Matching, RatioTestAcceptsOnlyAClearlyBestCandidate) {
+  const std::vector<EdgePrimitive2D> left = {Vertical(180, 128, 0.0)};
+  const std::vector<EdgePrimitive2D> close = {Vertical(130, 128, 0.2), Vertical(100, 128, 0.25)};
+  EXPECT_TRUE(MatchPrimitives(left, close, SmallRig(), Isolated()).empty());
+  MatchingOptions lenient = Isolated();
+  lenient.ratio = 0.85;
+  auto segments = MatchPrimitives(left, close, SmallRig(), lenient);
+  ASSERT_EQ(segments.size(), 1u);
+  EXPECT_NEAR(segments[0].disparity, 50, 1e-9);
+  EXPECT_EQ(segments[0].right_index, 0);
+  const std::vector<EdgePrimitive2D> clear = {Vertical(130, 128, 0.2), Vertical(100, 128, 0.6)};
+  segments = MatchPrimitives(left, clear, SmallRig(), Isolated());
+  ASSERT_EQ(segments.size(), 1u);
+  EXPECT_NEAR(segments[0].disparity, 50, 1e-9);
+}
+
+// Left primitives A (x 150, phase 0.3) and B (x 190, phase 0) and one right primitive R (x 110,
+// phase 0): A's only candidate is R (disparity 40), but R's best left match is B (disparity 80,
+// an exact match). The left-right check keeps B's match and drops A's.
+TEST(Matching, LeftRightCheckDropsAMatchTheRightPrimitiveDoesNotReturn) {
+  const std::vector<EdgePrimitive2D> left = {Vertical(150, 128, 0.3), Vertical(190, 128, 0.0)};
+  const std::vector<EdgePrimitive2D> right = {Vertical(110, 128, 0.0)};
+  const auto segments = MatchPrimitives(left, right, SmallRig(), Isolated());
+  ASSERT_EQ(segments.size(), 1u);
+  EXPECT_EQ(segments[0].left_index, 1);
+  EXPECT_EQ(segments[0].right_index, 0);
+  EXPECT_NEAR(segments[0].disparity, 80, 1e-9);
+  // Alone, A is matched to R: the check is what dropped it.
+  const auto alone = MatchPrimitives({left[0]}, right, SmallRig(), Isolated());
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_NEAR(alone[0].disparity, 40, 1e-9);
+}
+
+}  // namespace
+}  // namespace ecvgrasp

@@ -50,6 +50,41 @@ TEST(Calibration, RoundTripKeepsEveryField) {
   EXPECT_TRUE(c.rig.table_plane_in_cam->isApprox(*rig.table_plane_in_cam, 1e-12));
 }
 
+// calib.yml carries the rectified projection matrices P1 = K [I | 0] and P2 = K [I | -B e_x]
+// (OpenCV's stereoRectify convention, P2(0,3) = -fx B), and a file with only P1 and P2 (no K,
+// no baseline) reads back as the same rig.
+TEST(Calibration, P1AndP2AreWrittenAndReadBack) {
+  const fs::path dir = testing::ScratchDir();
+  StereoRig rig;
+  rig.camera = PinholeCamera{640, 480, 550, 551, 321.5, 239.25};
+  rig.baseline = 0.1;
+  WriteCalibration(dir / "calib.yml", rig);
+  cv::FileStorage in((dir / "calib.yml").string(), cv::FileStorage::READ);
+  ASSERT_TRUE(in.isOpened());
+  cv::Mat p1, p2;
+  in["P1"] >> p1;
+  in["P2"] >> p2;
+  ASSERT_EQ(p1.size(), cv::Size(4, 3));
+  ASSERT_EQ(p2.size(), cv::Size(4, 3));
+  const double want1[3][4] = {{550, 0, 321.5, 0}, {0, 551, 239.25, 0}, {0, 0, 1, 0}};
+  const double want2[3][4] = {{550, 0, 321.5, -55}, {0, 551, 239.25, 0}, {0, 0, 1, 0}};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      EXPECT_DOUBLE_EQ(p1.at<double>(r, c), want1[r][c]) << "P1(" << r << "," << c << ")";
+      EXPECT_DOUBLE_EQ(p2.at<double>(r, c), want2[r][c]) << "P2(" << r << "," << c << ")";
+    }
+  }
+  // Only P1 and P2 (as stereoRectify writes them): the same camera and baseline.
+  cv::FileStorage out((dir / "p_only.yml").string(), cv::FileStorage::WRITE);
+  out << "image_width" << 640 << "image_height" << 480 << "P1" << p1 << "P2" << p2;
+  out.release();
+  const CalibrationFile c = ReadCalibration(dir / "p_only.yml");
+  ASSERT_TRUE(c.rectified);
+  EXPECT_EQ(c.rig.camera, rig.camera);
+  EXPECT_DOUBLE_EQ(c.rig.baseline, 0.1);
+  EXPECT_TRUE(c.rig.P2().isApprox(rig.P2(), 1e-12));
+}
+
 TEST(Calibration, ReadsOpenCvStereoYamlAndNamesMissingFields) {
   const fs::path dir = testing::ScratchDir();
   const std::string head =

@@ -5,6 +5,7 @@
 #include "render/embree/stereo_renderer.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -436,15 +437,30 @@ class DemoLike : public ::testing::Test {
 Scene* DemoLike::scene_ = nullptr;
 StereoFrame* DemoLike::frame_ = nullptr;
 
+// One thread against two and three, each asked for explicitly: the default (all cores) is one
+// thread on a one-core runner, which would compare a single thread with itself. TBB would also
+// cap an arena at the machine's core count; the global limit is raised so the arenas really
+// get two and three threads on any machine.
 TEST_F(DemoLike, SameSeedAndOptionsGiveIdenticalPixelsForAnyThreadCount) {
-  RenderOptions one_thread;
-  one_thread.threads = 1;
-  const StereoFrame again = RenderStereo(*scene_, one_thread);
-  EXPECT_EQ(cv::norm(again.left, frame_->left, cv::NORM_INF), 0.0);
-  EXPECT_EQ(cv::norm(again.right, frame_->right, cv::NORM_INF), 0.0);
-  EXPECT_EQ(cv::norm(again.gt.depth, frame_->gt.depth, cv::NORM_INF), 0.0);
-  EXPECT_EQ(cv::norm(again.gt.ids, frame_->gt.ids, cv::NORM_INF), 0.0);
-  EXPECT_EQ(cv::norm(again.gt.normals, frame_->gt.normals, cv::NORM_INF), 0.0);
+  const tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 3);
+  auto render = [&](int threads) {
+    RenderOptions options;
+    options.threads = threads;
+    return RenderStereo(*scene_, options);
+  };
+  const StereoFrame one = render(1);
+  for (int threads : {2, 3}) {
+    const StereoFrame many = render(threads);
+    SCOPED_TRACE(std::to_string(threads) + " threads against 1");
+    ASSERT_EQ(many.left.size(), one.left.size());
+    EXPECT_EQ(cv::norm(many.left, one.left, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(many.right, one.right, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(many.gt.depth, one.gt.depth, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(many.gt.ids, one.gt.ids, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(many.gt.normals, one.gt.normals, cv::NORM_INF), 0.0);
+  }
+  // The suite's frame used the default thread count.
+  EXPECT_EQ(cv::norm(frame_->left, one.left, cv::NORM_INF), 0.0);
 }
 
 TEST_F(DemoLike, ADifferentSeedChangesTheNoiseButNotTheGroundTruth) {

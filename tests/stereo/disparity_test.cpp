@@ -125,6 +125,9 @@ TEST(Disparity, UntexturedPairHasNoDisparity) {
                                           o.z_max = 1.0;
                                           return o;
                                         }()});
+  // NaN != NaN: no pixel compares equal to itself. An empty matrix would pass that too.
+  ASSERT_EQ(disp.size(), grey.size());
+  ASSERT_EQ(disp.type(), CV_32FC1);
   EXPECT_EQ(cv::countNonZero(disp == disp), 0);
 }
 

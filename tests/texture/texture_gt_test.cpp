@@ -36,13 +36,11 @@ const std::vector<std::string> kScenes = {"standing_box", "can", "lying_box", "t
 // The embedded demo suite, loaded from scenes/demo exactly as `ecvgrasp demo` loads it.
 const std::vector<std::string> kDemoScenes = {"demo/single_standing", "demo/single_lying",
                                               "demo/double_apart", "demo/double_touching"};
-// Scenes whose surfaces are checked face by face. demo/double_touching is left out: its two
-// boxes stand side by side with front faces parallel and only 2.5 mm apart (~0.8 px of
-// disparity), below what the texlet and surfling step tests resolve, so those two fronts merge
-// (a known limit, reported); its tops and sides are checked by the position-error test only.
-const std::vector<std::string> kFaceScenes = {"standing_box",      "lying_box",
-                                              "touching",          "demo/single_standing",
-                                              "demo/single_lying", "demo/double_apart"};
+// Scenes whose surfaces are checked face by face: every scene with boxes.
+const std::vector<std::string> kFaceScenes = {
+    "standing_box",         "lying_box",         "touching",
+    "demo/single_standing", "demo/single_lying", "demo/double_apart",
+    "demo/double_touching"};
 
 // Majority GT face label of a surfling's texlets and the fraction that carries it.
 int SurflingFace(const TextureCase& c, const Surfling& s, double* purity) {
@@ -113,11 +111,16 @@ std::vector<SurfaceId> TexletSurfaces(const TextureBranchResult& r) {
   return out;
 }
 
+// Every box face large enough to hold 10 texlets, and not seen at a grazing angle, has one
+// surface holding at least 70% of all the face's texlets (coverage), made of at least 90%
+// texlets of that face (purity). A camera above the table sees at least two such faces of
+// every box (its top and a side).
 TEST(TextureGroundTruth, EveryBoxFaceCoveredByOnePureSurface) {
   for (const std::string& name : kFaceScenes) {
     const TextureCase& c = GetTextureCase(name);
     const auto surface_of = TexletSurfaces(c.result);
-    int faces_checked = 0;
+    int faces_checked = 0, boxes = 0;
+    for (const SceneObject& o : c.scene.objects) boxes += o.shape.kind == Shape::Kind::kBox;
     for (size_t f = 1; f < c.faces.face_id.size(); ++f) {
       if (c.faces.face_id[f] < 2) continue;  // objects only
       if (c.scene.objects[c.faces.face_id[f] - 2].shape.kind != Shape::Kind::kBox) continue;
@@ -160,9 +163,8 @@ TEST(TextureGroundTruth, EveryBoxFaceCoveredByOnePureSurface) {
         if (surface_of[i].valid()) ++by_surface[surface_of[i].value];
       }
       ++faces_checked;
-      int best = -1, best_n = 0, pooled = 0;
+      int best = -1, best_n = 0;
       for (auto [sid, n] : by_surface) {
-        pooled += n;
         if (n > best_n) {
           best = sid;
           best_n = n;
@@ -174,13 +176,15 @@ TEST(TextureGroundTruth, EveryBoxFaceCoveredByOnePureSurface) {
         if (surface_of[i].value == best) from_face += c.texlet_face[i] == static_cast<int>(f);
       }
       const double purity = static_cast<double>(from_face) / c.result.surfaces[best].texlet_count;
-      const double coverage = static_cast<double>(best_n) / pooled;
+      // Over all the face's texlets: those in no surface (or in small ones) count against it.
+      const double coverage = static_cast<double>(best_n) / on_face;
       std::cout << name << " face " << f << ": " << on_face << " texlets, surface " << best
                 << " coverage " << coverage << " purity " << purity << "\n";
       EXPECT_GE(purity, 0.9) << name << " face " << f;
       EXPECT_GE(coverage, 0.7) << name << " face " << f;
     }
-    EXPECT_GE(faces_checked, 1) << name;
+    std::cout << name << ": " << faces_checked << " faces checked on " << boxes << " boxes\n";
+    EXPECT_GE(faces_checked, 2 * boxes) << name;
   }
 }
 
@@ -243,24 +247,79 @@ TEST(TextureGroundTruth, CanSideIsOneSurface) {
   EXPECT_GE(static_cast<double>(side_in_best) / in_best, 0.9);
 }
 
+// No surface joins two objects: none holds 5 or more texlets of each of two objects, and none
+// with 20 or more texlets holds more than 10% from a second object (ground-truth ids).
+void ExpectObjectsNotMerged(const std::string& name) {
+  const TextureCase& c = GetTextureCase(name);
+  const auto surface_of = TexletSurfaces(c.result);
+  std::map<int, std::map<int, int>> ids_of;  // surface -> GT id -> texlets
+  for (size_t i = 0; i < c.result.texlets.size(); ++i) {
+    if (surface_of[i].valid()) ++ids_of[surface_of[i].value][c.texlet_gt_id[i]];
+  }
+  int object_surfaces = 0;
+  double worst = 0;
+  for (auto& [sid, ids] : ids_of) {
+    object_surfaces += (ids[2] >= 10 || ids[3] >= 10);
+    EXPECT_FALSE(ids[2] >= 5 && ids[3] >= 5)
+        << name << ": surface " << sid << " joins " << ids[2] << " texlets of one object and "
+        << ids[3] << " of the other";
+    const int total = c.result.surfaces[sid].texlet_count;
+    if (total < 20) continue;
+    const double second = static_cast<double>(std::min(ids[2], ids[3])) / total;
+    worst = std::max(worst, second);
+    EXPECT_LE(second, 0.1) << name << ": surface " << sid << " (" << total << " texlets) holds "
+                           << ids[2] << " texlets of object 0 and " << ids[3] << " of object 1";
+  }
+  std::cout << name << ": " << object_surfaces << " object surfaces; largest share of a second "
+            << "object in a surface of >= 20 texlets: " << worst * 100 << "%\n";
+  EXPECT_GE(object_surfaces, 4) << name;
+}
+
+// "touching": a tall and a short box side by side, touching; demo/double_touching: the saltbox
+// and the tea box side by side, touching, their fronts parallel and 2.5 mm apart.
 TEST(TextureGroundTruth, TouchingObjectsOfDifferentHeightsNotMerged) {
-  // "touching": a tall and a short box side by side, touching; demo/double_apart: two objects
-  // apart (see kFaceScenes for demo/double_touching).
-  for (const char* name : {"touching", "demo/double_apart"}) {
+  for (const char* name : {"touching", "demo/double_touching"}) ExpectObjectsNotMerged(name);
+}
+
+TEST(TextureGroundTruth, ObjectsApartNotMerged) { ExpectObjectsNotMerged("demo/double_apart"); }
+
+// The table is found as a surface flagged is_table, and no object surface is flagged is_table
+// or on_table: every surface of 20 or more texlets whose texlets are mostly table (GT id 1) is
+// is_table, every one that is mostly an object is neither.
+TEST(TextureGroundTruth, TableSurfaceIsTableAndObjectSurfacesAreNot) {
+  std::vector<std::string> scenes = kScenes;
+  scenes.insert(scenes.end(), kDemoScenes.begin(), kDemoScenes.end());
+  for (const std::string& name : scenes) {
     const TextureCase& c = GetTextureCase(name);
     const auto surface_of = TexletSurfaces(c.result);
     std::map<int, std::map<int, int>> ids_of;  // surface -> GT id -> texlets
     for (size_t i = 0; i < c.result.texlets.size(); ++i) {
       if (surface_of[i].valid()) ++ids_of[surface_of[i].value][c.texlet_gt_id[i]];
     }
-    int object_surfaces = 0;
+    int table_surfaces = 0, object_surfaces = 0;
     for (auto& [sid, ids] : ids_of) {
-      object_surfaces += (ids[2] >= 10 || ids[3] >= 10);
-      EXPECT_FALSE(ids[2] >= 5 && ids[3] >= 5)
-          << name << ": surface " << sid << " joins " << ids[2] << " texlets of one object and "
-          << ids[3] << " of the other";
+      const Surface& f = c.result.surfaces[sid];
+      if (f.texlet_count < 20) continue;
+      int majority = 0, n = 0;
+      for (auto [id, count] : ids) {
+        if (count > n) {
+          majority = id;
+          n = count;
+        }
+      }
+      if (majority == 1) {
+        ++table_surfaces;
+        EXPECT_TRUE(f.is_table) << name << ": " << f;
+      } else if (majority >= 2) {
+        ++object_surfaces;
+        EXPECT_FALSE(f.is_table) << name << ": " << f;
+        EXPECT_FALSE(f.on_table) << name << ": " << f;
+      }
     }
-    EXPECT_GE(object_surfaces, 4) << name;
+    std::cout << name << ": " << table_surfaces << " table surfaces, " << object_surfaces
+              << " object surfaces of >= 20 texlets\n";
+    EXPECT_GE(table_surfaces, 1) << name;
+    EXPECT_GE(object_surfaces, 1) << name;
   }
 }
 

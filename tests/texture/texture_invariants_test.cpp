@@ -132,6 +132,9 @@ TEST(TextureBadInput, UniformGreyPairGivesEmptyValidHierarchy) {
   frame.left = cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
   frame.right = frame.left.clone();
   const TextureBranchResult r = RunTextureBranch(frame, TextureBranchOptions{});
+  // NaN != NaN: no pixel compares equal to itself. An empty matrix would pass that too.
+  ASSERT_EQ(r.disparity.size(), frame.left.size());
+  ASSERT_EQ(r.disparity.type(), CV_32FC1);
   EXPECT_EQ(cv::countNonZero(r.disparity == r.disparity), 0) << "no pixel can be matched";
   EXPECT_TRUE(r.texlets.empty());
   EXPECT_TRUE(r.surflings.empty());
