@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "core/grasp/surface_contacts.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/units.h"
 #include "core/geometry/plane.h"
 
 namespace ecvgrasp {
@@ -35,6 +37,45 @@ bool HasInnerNeighbour(const Surfling& s, const Vector3d& inward, const Vector3d
     }
   }
   return false;
+}
+
+// Normals perpendicular to the boundary line through each contact and its like-facing
+// neighbours (see SurfaceContactOptions::refine_normals); computed from the original normals
+// for every contact before any is changed, so the result does not depend on the order.
+void RefineNormals(const Vector3d& plane_normal, double radius,
+                   std::vector<SurfaceContact>& contacts) {
+  const double cos_agree = std::cos(35.0 * kDegToRad);
+  std::vector<SurfaceContact> refined = contacts;
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    std::vector<Vector3d> pts = {contacts[i].point};
+    for (size_t j = 0; j < contacts.size(); ++j) {
+      if (j == i || contacts[j].normal.dot(contacts[i].normal) < cos_agree) continue;
+      if ((contacts[j].point - contacts[i].point).norm() > radius) continue;
+      pts.push_back(contacts[j].point);
+    }
+    if (pts.size() < 2) continue;
+    Vector3d mean = Vector3d::Zero();
+    for (const Vector3d& p : pts) mean += p;
+    mean /= static_cast<double>(pts.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const Vector3d& p : pts) {
+      const Vector3d d = (p - mean) - (p - mean).dot(plane_normal) * plane_normal;
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    const Vector3d tangent = es.eigenvectors().col(2);
+    Vector3d normal = plane_normal.cross(tangent);
+    if (normal.norm() < 1e-9) continue;
+    normal.normalize();
+    if (normal.dot(contacts[i].normal) < 0) normal = -normal;
+    // Only a correction: a boundary line at more than 35 deg from the surfling's own direction
+    // means the neighbours lie around a bend, not along a side.
+    if (normal.dot(contacts[i].normal) < cos_agree) continue;
+    refined[i].normal = normal;
+    refined[i].axis = plane_normal.cross(-normal).normalized();
+    refined[i].half_length = contacts[i].half_length;
+  }
+  contacts = refined;
 }
 
 }  // namespace
@@ -83,6 +124,7 @@ SurfaceContacts ExtractSurfaceContacts(const Surface& surface,
       out.contacts.push_back(far);
     }
   }
+  if (options.refine_normals) RefineNormals(n, options.refine_radius, out.contacts);
   return out;
 }
 

@@ -19,11 +19,19 @@ namespace ecvgrasp {
 struct SurfaceContactOptions {
   bool skip_corners = true;  // corner boundary surflings give no contact
   bool strips = true;        // one-surfling-wide strips give contacts on both sides
+  // A contact's normal from the local boundary line: perpendicular, in the plane, to the
+  // principal axis of its own and its neighbours' boundary points (the neighbours: other
+  // contacts of the surface within `refine_radius` whose normals agree within 35 deg). A
+  // surfling's own direction comes from few texlets; the boundary line from several surflings.
+  bool refine_normals = true;
+  double refine_radius = 0.035;  // m
 
   template <class V>
   void Visit(V&& v) {
     v("skip_corners", skip_corners, "corner boundary surflings give no contact");
     v("strip_contacts", strips, "one-surfling-wide strips give contacts on both sides");
+    v("refine_normals", refine_normals, "contact normals from the local boundary line");
+    v("refine_radius", refine_radius, "m: neighbourhood of the boundary line fit");
   }
 };
 

@@ -331,3 +331,37 @@ TEST(Egas, UnreachableGraspsAreKeptAndMarked) {
 
 }  // namespace
 }  // namespace ecvgrasp
+
+namespace ecvgrasp {
+namespace {
+
+TEST(SurfaceContacts, NormalsFollowTheBoundaryLineNotASurflingsTiltedDirection) {
+  // The 6 x 9 cm rectangle with every boundary direction of the x = 0 side turned 20 deg in
+  // the plane (what a few noisy texlets do): the 4 contacts there lie on the line x = 0, so
+  // their refined normals are +x again (to rounding); unrefined they keep the 20 deg error.
+  Hierarchy h;
+  AddGridSurface(h, 4, 6, 0.015, 0.015, 0.6);
+  const Eigen::AngleAxisd turn(20 * kDegToRad, Vector3d(0, 0, -1));
+  for (Surfling& s : h.surflings) {
+    if (s.boundary && !s.corner && s.boundary_direction.x() < -0.5) {
+      s.boundary_direction = turn * s.boundary_direction;
+    }
+  }
+  SurfaceContactOptions raw;
+  raw.refine_normals = false;
+  int left = 0;
+  for (const SurfaceContact& c :
+       ExtractSurfaceContacts(h.surfaces[0], h.surflings, SurfaceContactOptions{}).contacts) {
+    if (c.point.x() > 0.001) continue;
+    ++left;
+    EXPECT_LT(std::acos(std::min(1.0, c.normal.dot(Vector3d(1, 0, 0)))) * kRadToDeg, 1e-6);
+  }
+  EXPECT_EQ(left, 4);
+  for (const SurfaceContact& c : ExtractSurfaceContacts(h.surfaces[0], h.surflings, raw).contacts) {
+    if (c.point.x() > 0.001) continue;
+    EXPECT_NEAR(std::acos(c.normal.dot(Vector3d(1, 0, 0))) * kRadToDeg, 20, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace ecvgrasp
