@@ -96,6 +96,7 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
   const AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/false);
   WriteJsonFile(staged.path() / "hierarchy.json", result.hierarchy);
   WriteJsonFile(staged.path() / "options.json", PipelineOptionsToJson(options));
+  for (const auto& [name, content] : result.files) WriteJsonFile(staged.path() / name, content);
   staged.Commit();
   spdlog::info("wrote {}", (staged.final_path() / "hierarchy.json").string());
 }
@@ -184,6 +185,8 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     page.layers = std::move(result.layers);
     for (auto& s : result.summary) page.summary.push_back(std::move(s));
     page.hierarchy = std::move(result.hierarchy);
+    page.files = std::move(result.files);
+    page.tables = std::move(result.tables);
     page.options = PipelineOptionsToJson(options);
     WriteScenePage(dir, page);
 

@@ -45,6 +45,12 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     if (draw_layers && stage.layers) {
       for (ReportLayer& l : stage.layers(state)) result.layers.push_back(std::move(l));
     }
+    if (stage.files) {
+      for (auto& f : stage.files(state)) result.files.push_back(std::move(f));
+    }
+    if (draw_layers && stage.tables) {
+      for (ReportTable& t : stage.tables(state)) result.tables.push_back(std::move(t));
+    }
   }
   for (auto& row : timing_rows) result.summary.push_back(std::move(row));
   return result;

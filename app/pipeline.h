@@ -6,6 +6,8 @@
 // hierarchy.json, its report layers and its counts. PipelineStages() lists the stages in run
 // order. Adding a stage means: its Options member and one VisitStages line below, its result
 // member in PipelineState, one file in app/stages/ and one line in app/stages/stages.cpp.
+// A stage may also write files beside hierarchy.json (`files`, e.g. grasps.json) and put
+// tables on its scene page (`tables`).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,7 +16,9 @@
 #include <utility>
 #include <vector>
 
+#include "app/report_table.h"
 #include "core/edges/edge_branch.h"
+#include "core/grasp/ega.h"
 #include "core/io/stereo_frame.h"
 #include "core/texture/texture_branch.h"
 #include "render/embree/stereo_renderer.h"
@@ -26,12 +30,14 @@ struct PipelineOptions {
   RenderOptions render;
   EdgeBranchOptions edges;
   TextureBranchOptions texture;
+  GraspOptions grasps;
   // Every `--set` stage, in the order the report's Configuration section lists them.
   template <class V>
   void VisitStages(V&& v) {
     v("render", render);
     edges.VisitStages(v);
     texture.VisitStages(v);
+    v("grasps", grasps);
   }
   void Check() const { CheckStages(*this); }
 };
@@ -49,6 +55,7 @@ struct PipelineState {
   const StereoFrame& frame;
   std::optional<EdgeBranchResult> edges;
   std::optional<TextureBranchResult> texture;
+  std::optional<GraspSet> grasps;
 };
 
 // One row of a scene's counts; `headline` (short) also makes it a column of the index page.
@@ -68,6 +75,10 @@ struct PipelineStage {
   // The stage's report layers, in display order.
   std::vector<ReportLayer> (*layers)(const PipelineState&) = nullptr;
   std::vector<StageCount> (*counts)(const PipelineState&) = nullptr;
+  // Files written beside hierarchy.json: (file name, content).
+  std::vector<std::pair<std::string, nlohmann::json>> (*files)(const PipelineState&) = nullptr;
+  // Tables for the scene page, in display order.
+  std::vector<ReportTable> (*tables)(const PipelineState&) = nullptr;
 };
 
 // Every stage, in run order (app/stages/stages.cpp).
@@ -78,6 +89,8 @@ struct AnalysisResult {
   std::vector<ReportLayer> layers;                            // report layers, in display order
   std::vector<std::pair<std::string, std::string>> summary;   // counts and timings
   std::vector<std::pair<std::string, long>> headline_counts;  // for the index table
+  std::vector<std::pair<std::string, nlohmann::json>> files;  // beside hierarchy.json
+  std::vector<ReportTable> tables;                            // scene page tables
 };
 
 // Runs every stage on the frame. Layers are drawn only when `draw_layers`.

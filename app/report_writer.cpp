@@ -101,6 +101,37 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
                        {"name", in.objects[i].name},
                        {"model", in.objects[i].model}});
   }
+  nlohmann::json tables = nlohmann::json::array();
+  for (const ReportTable& t : in.tables) {
+    nlohmann::json columns = nlohmann::json::array();
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      columns.push_back({{"name", t.columns[c]}, {"num", c < t.numeric.size() && t.numeric[c]}});
+    }
+    nlohmann::json rows = nlohmann::json::array();
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      nlohmann::json cells = nlohmann::json::array();
+      for (size_t c = 0; c < t.rows[r].size(); ++c) {
+        nlohmann::json cell = {{"text", t.rows[r][c]},
+                               {"num", c < t.numeric.size() && t.numeric[c]}};
+        if (c == 0 && r < t.row_swatches.size() && !t.row_swatches[r].empty()) {
+          cell["swatch"] = t.row_swatches[r];
+        }
+        cells.push_back(cell);
+      }
+      rows.push_back({{"cells", cells}});
+    }
+    tables.push_back({{"id", t.id},
+                      {"title", t.title},
+                      {"caption", t.caption},
+                      {"columns", columns},
+                      {"rows", rows},
+                      {"empty", t.rows.empty()}});
+  }
+  nlohmann::json files = nlohmann::json::array();
+  for (const auto& [name, content] : in.files) {
+    WriteJsonFile(dir / name, content);
+    files.push_back(name);
+  }
   const StereoRig& rig = in.frame->rig;
   const nlohmann::json data = {
       {"name", in.name},
@@ -114,6 +145,8 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
       {"baseline_mm", fmt::format("{:.1f}", rig.baseline * 1000)},
       {"branches", branches},
       {"summary", summary},
+      {"tables", tables},
+      {"files", files},
       {"options_json", in.options.dump(2)},
   };
   WriteJsonFile(dir / "hierarchy.json", in.hierarchy);

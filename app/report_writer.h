@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/report_table.h"
 #include "core/io/stereo_frame.h"
 #include "render/overlay/layer.h"
 
@@ -31,10 +32,12 @@ struct ScenePageInput {
   std::vector<std::pair<std::string, std::string>> summary;  // counts and timings
   nlohmann::json hierarchy;                                  // written as hierarchy.json
   nlohmann::json options;  // written as options.json and shown on the page
+  std::vector<std::pair<std::string, nlohmann::json>> files;  // more JSON files beside it
+  std::vector<ReportTable> tables;                            // the stages' tables
 };
 
 // Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png,
-// hierarchy.json and options.json. `dir` must exist.
+// hierarchy.json, options.json and the stages' files (grasps.json). `dir` must exist.
 void WriteScenePage(const std::filesystem::path& dir, const ScenePageInput& in);
 
 struct IndexRow {

@@ -4,7 +4,8 @@
 namespace ecvgrasp {
 
 const std::vector<PipelineStage>& PipelineStages() {
-  static const std::vector<PipelineStage> stages = {InputStage(), EdgeStage(), TextureStage()};
+  static const std::vector<PipelineStage> stages = {InputStage(), EdgeStage(), TextureStage(),
+                                                    GraspStage()};
   return stages;
 }
 

@@ -9,5 +9,6 @@ namespace ecvgrasp {
 PipelineStage InputStage();    // input.cpp: the left image and ground-truth layers
 PipelineStage EdgeStage();     // edges.cpp: the ECV edge branch
 PipelineStage TextureStage();  // texture.cpp: the ECV texture branch
+PipelineStage GraspStage();    // grasps.cpp: the six EGAs with hand poses
 
 }  // namespace ecvgrasp

@@ -10,8 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <sstream>
 
+#include "core/grasp/grasp_file.h"
 #include "core/io/calib_io.h"
 #include "core/io/image_io.h"
 #include "tests/testing/test_paths.h"
@@ -389,6 +391,56 @@ TEST(Cli, FailureDuringWorkIsExitOneWithNoOutput) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1)
       << "a failed run left something behind in " << dir;
+}
+
+}  // namespace
+}  // namespace ecvgrasp
+
+namespace ecvgrasp {
+namespace {
+
+TEST(Cli, AnalyzeWritesGraspsInTheWorldFrameDeterministically) {
+  const fs::path dir = testing::ScratchDir();
+  const std::string scene = Quote(FirstDemoScene());
+  for (const char* name : {"a", "b"}) {
+    const auto r =
+        RunEcvgrasp("analyze " + scene + " --out " + Quote(dir / name) + " --set render.spp=1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string a = Slurp(dir / "a" / "grasps.json");
+  EXPECT_EQ(a, Slurp(dir / "b" / "grasps.json")) << "grasps.json differs between runs";
+  const GraspFile file = ReadGraspFile(dir / "a" / "grasps.json");  // our own reader accepts it
+  EXPECT_EQ(file.frame, "world");  // a rendered scene's calibration knows world_from_cam
+  ASSERT_FALSE(file.grasps.empty());
+  const std::set<std::string> types = {"e2EGA1", "e2EGA2", "e2EGA3", "s2EGA1", "s3EGA1", "s2EGA3"};
+  for (const GraspRecord& g : file.grasps) {
+    EXPECT_TRUE(types.count(g.type)) << g.type;
+    EXPECT_EQ(g.fingers, g.type == "s3EGA1" ? 3 : 2);
+    EXPECT_TRUE(g.preshape.has_value());
+    EXPECT_EQ(g.contacts.size(), static_cast<size_t>(g.fingers));
+  }
+}
+
+TEST(Cli, AnalyzeOfARealPairWithoutWorldFromCamWritesCameraFrameGrasps) {
+  const fs::path dir = testing::ScratchDir();
+  const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " +
+                             Quote(dir / "capture") + " --set render.spp=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path pair = dir / "capture";
+  StereoRig rig = ReadCalibration(pair / "calib.yml").rig;
+  rig.world_from_cam.reset();
+  rig.table_plane_in_cam.reset();
+  WriteCalibration(dir / "calib.yml", rig);
+  const auto an = RunEcvgrasp("analyze --left " + Quote(pair / "left.png") + " --right " +
+                              Quote(pair / "right.png") + " --calib " + Quote(dir / "calib.yml") +
+                              " --out " + Quote(dir / "out"));
+  ASSERT_EQ(an.exit_code, 0) << an.err;
+  const nlohmann::json j = nlohmann::json::parse(Slurp(dir / "out" / "grasps.json"));
+  EXPECT_EQ(j["frame"], "camera");
+  ASSERT_FALSE(j["grasps"].empty());
+  EXPECT_TRUE(j["grasps"][0].contains("camera_from_hand"));
+  EXPECT_FALSE(j["grasps"][0].contains("world_from_hand"));
+  EXPECT_EQ(ReadGraspFile(dir / "out" / "grasps.json").frame, "camera");
 }
 
 }  // namespace
