@@ -14,10 +14,13 @@
 #include "app/pipeline.h"
 #include "app/report_writer.h"
 #include "core/common/errors.h"
+#include "core/common/options.h"
 #include "core/io/image_io.h"
 #include "core/io/json_file.h"
 #include "core/io/output_dir.h"
 #include "core/scene/scene_loader.h"
+#include "core/scene/scene_warnings.h"
+#include "core/scene/shapes.h"
 #include "core/stereo/rectify.h"
 #include "render/embree/stereo_renderer.h"
 
@@ -31,8 +34,12 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 Scene LoadSceneWithSeed(const fs::path& file, const CommonArgs& common) {
-  Scene scene = LoadScene(file);
+  SceneLoadOptions load;
+  load.read_only_roots = common.scene_roots;
+  Scene scene = LoadScene(file, load);
   if (common.seed) scene.seed = *common.seed;
+  for (const std::string& w : SceneWarnings(scene))
+    spdlog::warn("warning: {}: {}", file.string(), w);
   return scene;
 }
 
@@ -64,9 +71,111 @@ std::string JoinOverrides(const std::vector<std::string>& set) {
 
 }  // namespace
 
+std::string RunOptions(const std::string& stage, bool json, const CommonArgs& common) {
+  const nlohmann::json catalogue = OptionCatalogue(MakePipelineOptions(common.set));
+  nlohmann::json shown = nlohmann::json::array();
+  std::vector<std::string> stages, branches;
+  for (const auto& s : catalogue) {
+    stages.push_back(s["stage"]);
+    if (s["branch"] != s["stage"] && (branches.empty() || branches.back() != s["branch"])) {
+      branches.push_back(s["branch"]);
+    }
+    if (stage.empty() || s["stage"] == stage || s["branch"] == stage) shown.push_back(s);
+  }
+  if (shown.empty()) {
+    throw InputError("options", stage,
+                     fmt::format("unknown stage or branch '{}' (stages: {}; branches: {})", stage,
+                                 JoinNames(stages), JoinNames(branches)));
+  }
+  if (json) return shown.dump(2) + "\n";
+  std::string out;
+  for (const auto& s : shown) {
+    out += fmt::format("{}  (--set {}.NAME=VALUE)\n", s["stage"].get<std::string>(),
+                       s["stage"].get<std::string>());
+    for (const auto& o : s["options"]) {
+      std::string value = o["value"].dump();
+      if (o["changed"].get<bool>()) value += " (default " + o["default"].dump() + ")";
+      out += fmt::format("  {:<28} {:<10} {:<22} {:<20} {}\n", o["name"].get<std::string>(), value,
+                         o["unit"].get<std::string>(), o["range"].get<std::string>(),
+                         o["meaning"].get<std::string>());
+    }
+  }
+  return out;
+}
+
 fs::path ScenesDir() {
   if (const char* env = std::getenv("ECVGRASP_SCENES"); env && *env) return env;
   return fs::path(ECVGRASP_SOURCE_DIR) / "scenes";
+}
+
+namespace {
+
+constexpr const char* kRenderFormat = "ecvgrasp-render/1";
+
+// render.json beside a rendered pair: which scene it shows, so `analyze` and `report` can take
+// the folder instead of rendering again.
+nlohmann::json RenderInfo(const Scene& scene, const PipelineOptions& options) {
+  return {{"format", kRenderFormat}, {"scene_file", scene.file.string()},
+          {"name", scene.name},      {"category", scene.category},
+          {"seed", scene.seed},      {"render", OptionsToJson(options.render)}};
+}
+
+ReportObjectRow ObjectRow(const SceneObject& o) {
+  const std::string shape = DescribeShape(o.shape);
+  return {o.name,
+          o.model_file.empty() ? "inline " + shape : o.model_file.string() + " (" + shape + ")"};
+}
+
+bool IsRenderDir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec) && fs::is_regular_file(p / "left.png", ec);
+}
+
+}  // namespace
+
+SceneInput SceneInputFromScene(Scene scene) {
+  SceneInput in;
+  in.name = scene.name;
+  in.category = scene.category;
+  in.file = scene.file.string();
+  in.seed = scene.seed;
+  in.warnings = SceneWarnings(scene);
+  for (const SceneObject& o : scene.objects) in.objects.push_back(ObjectRow(o));
+  in.scene = std::move(scene);
+  return in;
+}
+
+SceneInput LoadSceneInput(const fs::path& path, const CommonArgs& common) {
+  if (!IsRenderDir(path)) return SceneInputFromScene(LoadSceneWithSeed(path, common));
+  // A folder `render` (or `analyze SCENE`) wrote: read the pair back instead of rendering.
+  SceneInput in;
+  const fs::path info_file = path / "render.json";
+  std::error_code ec;
+  if (fs::is_regular_file(info_file, ec)) {
+    const nlohmann::json info = ReadJsonFile(info_file);
+    if (!info.is_object() || info.value("format", "") != kRenderFormat) {
+      throw InputError(info_file.string(), "format", std::string("expected ") + kRenderFormat);
+    }
+    const fs::path scene_file = info.value("scene_file", "");
+    if (!scene_file.empty() && fs::is_regular_file(scene_file, ec)) {
+      in = SceneInputFromScene(LoadSceneWithSeed(scene_file, common));
+    }
+    in.name = info.value("name", path.filename().string());
+    in.category = info.value("category", "");
+    in.seed = info.value("seed", 0);
+  } else {
+    in.name = path.filename().string();
+    in.category = "rendered pair";
+  }
+  in.file = path.string();
+  in.frame = ReadStereoFrameDir(path);
+  return in;
+}
+
+StereoFrame FrameOf(SceneInput& in, const PipelineOptions& options) {
+  if (in.frame) return *in.frame;
+  spdlog::info("{}: rendering", in.name);
+  return RenderStereo(*in.scene, options.render);
 }
 
 void RunRender(const fs::path& scene_file, const fs::path& out, const CommonArgs& common) {
@@ -77,6 +186,7 @@ void RunRender(const fs::path& scene_file, const fs::path& out, const CommonArgs
                scene.rig.camera.height, options.render.samples_per_pixel);
   const StereoFrame frame = RenderStereo(scene, options.render);
   WriteStereoFrame(staged.path(), frame);
+  WriteJsonFile(staged.path() / "render.json", RenderInfo(scene, options));
   staged.Commit();
   spdlog::info("wrote {}", staged.final_path().string());
 }
@@ -84,15 +194,22 @@ void RunRender(const fs::path& scene_file, const fs::path& out, const CommonArgs
 void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs& common) {
   const PipelineOptions options = MakePipelineOptions(common.set);
   // Read and check every input before the output folder is touched.
-  std::optional<Scene> scene;
+  std::optional<SceneInput> scene;
   StereoFrame frame;
   if (!input.scene.empty()) {
-    scene = LoadSceneWithSeed(input.scene, common);
+    scene = LoadSceneInput(input.scene, common);
   } else {
     frame = LoadStereoPair(input.left, input.right, input.calib);
   }
   StagedOutputDir staged(out);
-  if (scene) frame = RenderStereo(*scene, options.render);
+  if (scene) {
+    frame = FrameOf(*scene, options);
+    // Keep the pair that was analysed: the folder can be analysed or reported again.
+    WriteStereoFrame(staged.path(), frame);
+    if (scene->scene) {
+      WriteJsonFile(staged.path() / "render.json", RenderInfo(*scene->scene, options));
+    }
+  }
   const AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/false);
   WriteJsonFile(staged.path() / "hierarchy.json", result.hierarchy);
   WriteJsonFile(staged.path() / "options.json", PipelineOptionsToJson(options));
@@ -103,53 +220,33 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
 
 namespace {
 
-// One page of a report: a scene (rendered first) or a real pair given on the command line.
-struct ReportItem {
-  std::string name, category, file;
-  int seed = 0;
-  std::vector<ReportObjectRow> objects;
-  std::optional<Scene> scene;  // rendered when set
-  StereoFrame pair;            // the real pair otherwise
-};
-
-ReportItem ItemFromScene(Scene scene) {
-  ReportItem item;
-  item.name = scene.name;
-  item.category = scene.category;
-  item.file = scene.file.string();
-  item.seed = scene.seed;
-  for (const SceneObject& o : scene.objects)
-    item.objects.push_back({o.name, o.model_file.string()});
-  item.scene = std::move(scene);
-  return item;
-}
-
-ReportItem ItemFromPair(const AnalyzeInput& input) {
-  ReportItem item;
+SceneInput SceneInputFromPair(const AnalyzeInput& input, const std::string& name) {
+  SceneInput in;
   // "left" alone says little; the folder usually names the capture.
   const std::string folder = input.left.parent_path().filename().string();
-  item.name =
-      folder.empty() ? input.left.stem().string() : folder + "-" + input.left.stem().string();
-  item.category = "real pair";
-  item.file = input.left.string();
-  item.pair = LoadStereoPair(input.left, input.right, input.calib);
-  return item;
+  in.name = !name.empty()    ? name
+            : folder.empty() ? input.left.stem().string()
+                             : folder + "-" + input.left.stem().string();
+  in.category = "real pair";
+  in.file = input.left.string();
+  in.frame = LoadStereoPair(input.left, input.right, input.calib);
+  return in;
 }
 
 }  // namespace
 
 fs::path RunReport(const std::vector<fs::path>& scene_files,
                    const std::optional<AnalyzeInput>& pair, const fs::path& out,
-                   const CommonArgs& common, const std::string& title) {
+                   const CommonArgs& common, const std::string& title,
+                   const std::string& pair_name) {
   const PipelineOptions options = MakePipelineOptions(common.set);
   if (scene_files.empty() && !pair) {
     throw InputError("report", "SCENE", "give scene files or a pair (--left, --right, --calib)");
   }
   // Read and check every input before any work, so bad input leaves nothing behind.
-  std::vector<ReportItem> items;
-  for (const fs::path& f : scene_files)
-    items.push_back(ItemFromScene(LoadSceneWithSeed(f, common)));
-  if (pair) items.push_back(ItemFromPair(*pair));
+  std::vector<SceneInput> items;
+  for (const fs::path& f : scene_files) items.push_back(LoadSceneInput(f, common));
+  if (pair) items.push_back(SceneInputFromPair(*pair, pair_name));
 
   StagedOutputDir staged(out);
   IndexInput index;
@@ -159,16 +256,16 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
   index.seed = common.seed ? std::to_string(*common.seed) : "each scene's own (see its page)";
   std::set<std::string> taken = {"assets"};
   for (size_t i = 0; i < items.size(); ++i) {
-    ReportItem& item = items[i];
+    SceneInput& item = items[i];
     const auto t0 = std::chrono::steady_clock::now();
     ScenePageInput page;
     StereoFrame frame;
-    if (item.scene) {
-      spdlog::info("[{}/{}] {}: rendering", i + 1, items.size(), item.name);
-      frame = RenderStereo(*item.scene, options.render);
-      page.summary.push_back({"render time (s)", fmt::format("{:.2f}", SecondsSince(t0))});
+    spdlog::info("[{}/{}] {}", i + 1, items.size(), item.name);
+    if (item.frame) {
+      frame = std::move(*item.frame);
     } else {
-      frame = std::move(item.pair);
+      frame = FrameOf(item, options);
+      page.summary.push_back({"render time (s)", fmt::format("{:.2f}", SecondsSince(t0))});
     }
     spdlog::info("[{}/{}] {}: analysing", i + 1, items.size(), item.name);
     AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/true);
@@ -181,6 +278,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     page.file = item.file;
     page.seed = item.seed;
     page.objects = item.objects;
+    page.warnings = item.warnings;
     page.frame = &frame;
     page.layers = std::move(result.layers);
     for (auto& s : result.summary) page.summary.push_back(std::move(s));
@@ -188,6 +286,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     page.files = std::move(result.files);
     page.tables = std::move(result.tables);
     page.options = PipelineOptionsToJson(options);
+    page.option_catalogue = OptionCatalogue(options);
     WriteScenePage(dir, page);
 
     cv::Mat thumb;

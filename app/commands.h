@@ -8,18 +8,41 @@
 #include <string>
 #include <vector>
 
+#include "app/pipeline.h"
+#include "app/report_writer.h"
+#include "core/scene/scene.h"
+
 namespace ecvgrasp {
 
 struct CommonArgs {
   std::vector<std::string> set;  // --set stage.option=value
   std::optional<int> seed;       // --seed, replaces every scene's seed
-  std::string command_line;      // for the report's "Run" section
+  // --scene-root: further read-only folders scenes may take meshes, models and textures from
+  std::vector<std::filesystem::path> scene_roots;
+  std::string command_line;  // for the report's "Run" section
 };
 
 struct AnalyzeInput {
   std::filesystem::path scene;  // a scene file, or empty when left/right/calib are given
   std::filesystem::path left, right, calib;
 };
+
+// One scene to work on: a scene file (rendered on demand), a folder that `render` or
+// `analyze SCENE` wrote (read back, not rendered again; its scene file, when it still exists,
+// gives the page its objects and the trials their true geometry), or a real pair.
+struct SceneInput {
+  std::string name, category, file;
+  int seed = 0;
+  std::vector<ReportObjectRow> objects;
+  std::vector<std::string> warnings;  // core/scene/scene_warnings.h
+  std::optional<Scene> scene;         // the scene, when known
+  std::optional<StereoFrame> frame;   // the pair, when already rendered or read
+};
+
+// A scene file or a render output folder (see SceneInput). Throws InputError.
+SceneInput LoadSceneInput(const std::filesystem::path& path, const CommonArgs& common);
+// The input's pair: the one read, or rendered now.
+StereoFrame FrameOf(SceneInput& input, const PipelineOptions& options);
 
 void RunRender(const std::filesystem::path& scene, const std::filesystem::path& out,
                const CommonArgs& common);
@@ -29,9 +52,13 @@ void RunAnalyze(const AnalyzeInput& input, const std::filesystem::path& out,
 std::filesystem::path RunReport(const std::vector<std::filesystem::path>& scenes,
                                 const std::optional<AnalyzeInput>& pair,
                                 const std::filesystem::path& out, const CommonArgs& common,
-                                const std::string& title);
+                                const std::string& title, const std::string& pair_name = "");
 // The embedded default suite (scenes/demo/*.json). Returns the path of index.html.
 std::filesystem::path RunDemo(const std::filesystem::path& out, const CommonArgs& common);
+
+// `ecvgrasp options [STAGE]`: every stage option (or one stage's) with its value (default plus
+// --set), unit, range and meaning, as text or JSON. Throws InputError for an unknown stage.
+std::string RunOptions(const std::string& stage, bool json, const CommonArgs& common);
 
 // Folder holding the scene library (objects/, demo/): $ECVGRASP_SCENES if set, else the
 // source tree's scenes/ the binary was built from.

@@ -20,6 +20,9 @@ void AddCommon(CLI::App* cmd, ecvgrasp::CommonArgs& common) {
                   "Override a stage option, stage.option=value (repeatable), e.g. "
                   "--set render.spp=8");
   cmd->add_option("--seed", common.seed, "Seed replacing every scene's seed (noise, sampling)");
+  cmd->add_option("--scene-root", common.scene_roots,
+                  "Also let scenes read meshes, models and textures from this folder, by "
+                  "absolute or relative path (repeatable; read only)");
 }
 
 int Fail(int code, const std::string& message) {
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
   fs::path scene, out, left, right, calib;
   std::vector<fs::path> scenes;
   std::string title = "ecvgrasp report";
+  std::string pair_name;
 
   CLI::App* render = app.add_subcommand(
       "render",
@@ -77,7 +81,9 @@ int main(int argc, char** argv) {
       "analyze",
       "Build the ECV hierarchy of a scene (rendered first) or of a real rectified pair;\n"
       "writes hierarchy.json and options.json");
-  analyze->add_option("SCENE", scene, "Scene file; or give --left, --right and --calib");
+  analyze->add_option("SCENE", scene,
+                      "Scene file, or a folder `render` wrote (not rendered again); or give "
+                      "--left, --right and --calib");
   analyze->add_option("--left", left, "Left image of a real pair");
   analyze->add_option("--right", right, "Right image of a real pair");
   analyze->add_option("--calib", calib,
@@ -89,12 +95,15 @@ int main(int argc, char** argv) {
       "report",
       "Run the whole pipeline on scenes and write static HTML: index.html plus one page\n"
       "per scene (opens from disk, no network)");
-  report->add_option("SCENE", scenes, "Scene files");
+  report->add_option("SCENE", scenes,
+                     "Scene files, or folders `render` wrote (not rendered again)");
   report->add_option("--left", left, "Left image of a real pair (adds a page for it)");
   report->add_option("--right", right, "Right image of the real pair");
   report->add_option("--calib", calib, "Calibration of the real pair");
   report->add_option("--out", out, "Output folder")->required();
   report->add_option("--title", title, "Title of the index page");
+  report->add_option("--name", pair_name,
+                     "Name of the real pair's page (default: from its folder)");
   AddCommon(report, common);
 
   CLI::App* demo = app.add_subcommand(
@@ -103,6 +112,17 @@ int main(int argc, char** argv) {
       "index.html");
   demo->add_option("--out", out, "Output folder")->required();
   AddCommon(demo, common);
+
+  std::string options_stage;
+  bool options_json = false;
+  CLI::App* options = app.add_subcommand(
+      "options",
+      "List every stage option (or one stage's) with its value, unit, range and meaning; "
+      "--set shows the values it would use");
+  options->add_option("STAGE", options_stage,
+                      "Only this stage (e.g. texlets) or branch (edges, texture)");
+  options->add_flag("--json", options_json, "Print JSON instead of a table");
+  options->add_option("--set", common.set, "Override a stage option, stage.option=value");
 
   try {
     app.parse(argc, argv);
@@ -127,8 +147,10 @@ int main(int argc, char** argv) {
       ecvgrasp::RunAnalyze(pair ? *pair : ecvgrasp::AnalyzeInput{scene, {}, {}, {}}, out, common);
     } else if (report->parsed()) {
       const auto pair = PairArgs("report", left, right, calib);
-      const fs::path index = ecvgrasp::RunReport(scenes, pair, out, common, title);
+      const fs::path index = ecvgrasp::RunReport(scenes, pair, out, common, title, pair_name);
       std::cout << index.string() << "\n";
+    } else if (options->parsed()) {
+      std::cout << ecvgrasp::RunOptions(options_stage, options_json, common);
     } else if (demo->parsed()) {
       const fs::path index = ecvgrasp::RunDemo(out, common);
       std::cout << index.string() << "\n";

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <map>
+
 #include "core/common/options.h"
 
 namespace ecvgrasp {
@@ -19,6 +21,34 @@ PipelineOptions MakePipelineOptions(const std::vector<std::string>& set) {
 
 nlohmann::json PipelineOptionsToJson(const PipelineOptions& options) {
   return StageOptionsToJson(options);
+}
+
+nlohmann::json OptionCatalogue(const PipelineOptions& options) {
+  const std::vector<OptionInfo> used = DescribeOptions(options);
+  const std::vector<OptionInfo> defaults = DescribeOptions(PipelineOptions{});
+  // The branch a stage belongs to, so `ecvgrasp options texture` lists the whole branch.
+  std::map<std::string, std::string> branch_of;
+  for (const std::string& s : StageNames(options.edges)) branch_of[s] = "edges";
+  for (const std::string& s : StageNames(options.texture)) branch_of[s] = "texture";
+  nlohmann::json stages = nlohmann::json::array();
+  for (size_t i = 0; i < used.size(); ++i) {
+    const OptionInfo& o = used[i];
+    if (stages.empty() || stages.back()["stage"] != o.stage) {
+      const auto b = branch_of.find(o.stage);
+      stages.push_back({{"stage", o.stage},
+                        {"branch", b == branch_of.end() ? o.stage : b->second},
+                        {"options", nlohmann::json::array()}});
+    }
+    stages.back()["options"].push_back({{"name", o.name},
+                                        {"type", o.type},
+                                        {"value", o.value},
+                                        {"default", defaults[i].value},
+                                        {"changed", o.value != defaults[i].value},
+                                        {"unit", o.unit},
+                                        {"range", o.range},
+                                        {"meaning", o.meaning}});
+  }
+  return stages;
 }
 
 AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,

@@ -147,7 +147,9 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
       {"summary", summary},
       {"tables", tables},
       {"files", files},
-      {"options_json", in.options.dump(2)},
+      {"option_stages", in.option_catalogue},
+      {"warnings", in.warnings},
+      {"has_warnings", !in.warnings.empty()},
   };
   WriteJsonFile(dir / "hierarchy.json", in.hierarchy);
   WriteJsonFile(dir / "options.json", in.options);

@@ -27,11 +27,13 @@ struct ScenePageInput {
   std::string file;  // scene file (or the pair's left image)
   int seed = 0;
   std::vector<ReportObjectRow> objects;
+  std::vector<std::string> warnings;   // the scene's warnings (core/scene/scene_warnings.h)
   const StereoFrame* frame = nullptr;  // left/right/calib/gt are written beside the page
   std::vector<ReportLayer> layers;     // in display order; grouped by branch
   std::vector<std::pair<std::string, std::string>> summary;  // counts and timings
   nlohmann::json hierarchy;                                  // written as hierarchy.json
-  nlohmann::json options;  // written as options.json and shown on the page
+  nlohmann::json options;           // written as options.json
+  nlohmann::json option_catalogue;  // OptionCatalogue(): shown on the page with units
   std::vector<std::pair<std::string, nlohmann::json>> files;  // more JSON files beside it
   std::vector<ReportTable> tables;                            // the stages' tables
 };

@@ -60,6 +60,22 @@ void ParseOptionValue(const std::string& qualified, const std::string& text, flo
   out = static_cast<float>(v);
 }
 
+void ParseOptionDoc(const std::string& doc, OptionInfo& info) {
+  std::string text = doc;
+  const auto in = text.rfind("; in ");
+  if (in != std::string::npos) {
+    info.range = text.substr(in + 5);
+    text = text.substr(0, in);
+  }
+  // A unit is a short prefix before ": " (never the whole sentence).
+  const auto colon = text.find(": ");
+  if (colon != std::string::npos && colon <= 32) {
+    info.unit = text.substr(0, colon);
+    text = text.substr(colon + 2);
+  }
+  info.meaning = text;
+}
+
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;

@@ -123,6 +123,40 @@ nlohmann::json StageOptionsToJson(const Group& group) {
   return j;
 }
 
+// One option as documented. Doc strings read "unit: meaning; in <range>", the unit and the
+// range optional: "px at reference width: minimum distance between primitives; in [1, 100]".
+// A range is an interval "[lo, hi]", "(lo, hi]", ... whose bounds are numbers, "inf", or the
+// name of another option of the same stage; tests check every documented range against the
+// stage's Check().
+struct OptionInfo {
+  std::string stage, name;
+  std::string type;  // "bool", "int" or "number"
+  std::string unit, meaning, range;
+  nlohmann::json value;  // as set
+};
+
+// Splits a doc string into unit, meaning and range.
+void ParseOptionDoc(const std::string& doc, OptionInfo& info);
+
+// Every option of every stage of the group, in declaration order.
+template <class Group>
+std::vector<OptionInfo> DescribeOptions(const Group& group) {
+  std::vector<OptionInfo> out;
+  const_cast<Group&>(group).VisitStages([&](const char* stage, auto& options) {
+    options.Visit([&](const char* name, auto& field, const char* doc) {
+      using T = std::decay_t<decltype(field)>;
+      OptionInfo info;
+      info.stage = stage;
+      info.name = name;
+      info.type = std::is_same_v<T, bool> ? "bool" : std::is_integral_v<T> ? "int" : "number";
+      info.value = field;
+      ParseOptionDoc(doc, info);
+      out.push_back(std::move(info));
+    });
+  });
+  return out;
+}
+
 // Every stage's Check(), in order; each throws InputError naming "stage.field".
 template <class Group>
 void CheckStages(const Group& group) {

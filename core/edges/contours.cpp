@@ -115,6 +115,9 @@ void ContourOptions::Check() const {
   if (!(max_gap_angle > 0 && max_gap_angle <= 90)) fail("max_gap_angle", "must be in (0, 90] deg");
   if (min_segments < 2) fail("min_segments", "must be >= 2");
   if (!(polyline_tolerance > 0)) fail("polyline_tolerance", "must be > 0");
+  if (refine_half_window < 0 || refine_half_window > 50) {
+    fail("refine_half_window", "must be in [0, 50] segments");
+  }
 }
 
 std::vector<Eigen::Vector3d> SimplifyPolyline(const std::vector<Eigen::Vector3d>& points,

@@ -56,15 +56,18 @@ struct ContourOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("max_link_distance", max_link_distance, "segment lengths: farthest linked neighbour");
-    v("max_link_angle", max_link_angle, "deg: direction vs connecting vector");
-    v("max_direction_change", max_direction_change, "deg: between linked directions");
-    v("max_colour_distance", max_colour_distance, "Delta E: side colour similarity");
-    v("max_gap_distance", max_gap_distance, "segment lengths: straight links across gaps");
-    v("max_gap_angle", max_gap_angle, "deg: angle limit of the gap links");
-    v("min_segments", min_segments, "segments: minimum contour size");
-    v("polyline_tolerance", polyline_tolerance, "segment lengths: polyline tolerance");
-    v("refine_half_window", refine_half_window, "segments: direction refinement half window");
+    v("max_link_distance", max_link_distance,
+      "segment lengths: farthest linked neighbour; in (0, 20]");
+    v("max_link_angle", max_link_angle, "deg: direction vs connecting vector; in (0, 90]");
+    v("max_direction_change", max_direction_change, "deg: between linked directions; in (0, 90]");
+    v("max_colour_distance", max_colour_distance, "Delta E: side colour similarity; in (0, inf)");
+    v("max_gap_distance", max_gap_distance,
+      "segment lengths: straight links across gaps; in [0, 20]");
+    v("max_gap_angle", max_gap_angle, "deg: angle limit of the gap links; in (0, 90]");
+    v("min_segments", min_segments, "segments: minimum contour size; in [2, inf)");
+    v("polyline_tolerance", polyline_tolerance, "segment lengths: polyline tolerance; in (0, inf)");
+    v("refine_half_window", refine_half_window,
+      "segments: direction refinement half window (0 = off); in [0, 50]");
   }
   void Check() const;  // throws InputError("--set", "contours.<field>", ...)
 };

@@ -63,23 +63,32 @@ struct MatchingOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("z_min", z_min, "m: nearest depth of the working volume");
-    v("z_max", z_max, "m: farthest depth of the working volume");
-    v("row_tolerance", row_tolerance, "px: row tolerance of the rectified pair");
-    v("min_epipolar_angle", min_epipolar_angle, "deg: min angle between edge and epipolar line");
-    v("max_orientation_difference", max_orientation_difference, "deg: left-right orientation gate");
-    v("max_phase_difference", max_phase_difference, "rad: left-right phase gate");
-    v("max_colour_distance", max_colour_distance, "Delta E: colour gate (better side)");
-    v("orientation_weight", orientation_weight, "cost per 10 deg orientation difference");
-    v("phase_weight", phase_weight, "cost per 0.5 rad phase difference");
-    v("colour_weight", colour_weight, "cost per 10 Delta E colour difference");
-    v("ratio", ratio, "uniqueness ratio test: best < ratio * second");
-    v("distinct_disparity", distinct_disparity, "px: competing candidates differ at least this");
-    v("lr_tolerance", lr_tolerance, "px: left-right consistency tolerance");
-    v("min_confidence", min_confidence, "[0,1]: minimum segment confidence");
-    v("min_support", min_support, "segments: neighbours with agreeing disparity (0 = off)");
-    v("support_radius", support_radius, "primitive lengths: support neighbourhood radius");
-    v("support_gradient", support_gradient, "px/px: disparity gradient allowed in the support");
+    v("z_min", z_min, "m: nearest depth of the working volume; in (0, z_max)");
+    v("z_max", z_max, "m: farthest depth of the working volume; in (z_min, inf)");
+    v("row_tolerance", row_tolerance, "px: row tolerance of the rectified pair; in [0, 10]");
+    v("min_epipolar_angle", min_epipolar_angle,
+      "deg: min angle between edge and epipolar line; in [0, 80)");
+    v("max_orientation_difference", max_orientation_difference,
+      "deg: left-right orientation gate; in (0, 90]");
+    v("max_phase_difference", max_phase_difference,
+      "rad: left-right phase gate; in (0, 3.14159265358979]");
+    v("max_colour_distance", max_colour_distance,
+      "Delta E: colour gate (better side); in (0, inf)");
+    v("orientation_weight", orientation_weight,
+      "cost per 10 deg orientation difference; in [0, inf)");
+    v("phase_weight", phase_weight, "cost per 0.5 rad phase difference; in [0, inf)");
+    v("colour_weight", colour_weight, "cost per 10 Delta E colour difference; in [0, inf)");
+    v("ratio", ratio, "ratio: uniqueness test, best cost < ratio * second best; in (0, 1]");
+    v("distinct_disparity", distinct_disparity,
+      "px: competing candidates differ at least this; in [0, inf)");
+    v("lr_tolerance", lr_tolerance, "px: left-right consistency tolerance; in [0, inf)");
+    v("min_confidence", min_confidence, "confidence: minimum segment confidence; in [0, 1]");
+    v("min_support", min_support,
+      "segments: neighbours with agreeing disparity (0 = off); in [0, 50]");
+    v("support_radius", support_radius,
+      "primitive lengths: support neighbourhood radius; in (0, 50]");
+    v("support_gradient", support_gradient,
+      "px/px: disparity gradient allowed in the support; in [0, 2]");
   }
   void Check() const;  // throws InputError("--set", "matching.<field>", ...)
 };

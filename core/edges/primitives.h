@@ -66,21 +66,27 @@ struct PrimitiveOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("reference_width", reference_width, "px: image width the pixel options are given for");
-    v("wavelength", wavelength, "px at reference width: log-Gabor centre wavelength");
-    v("bandwidth", bandwidth, "sigma/f0 of the log-Gabor radial profile");
-    v("tensor_sigma", tensor_sigma, "px at reference width: structure tensor window sigma");
-    v("i0d_amplitude", i0d_amplitude, "step contrast in [0,1]: i0D below it");
-    v("i1d_coherence", i1d_coherence, "coherence in [0,1]: i1D above it, else i2D");
-    v("spacing", spacing, "px at reference width: minimum distance between primitives");
+    v("reference_width", reference_width,
+      "px: image width the pixel options are given for; in [16, inf)");
+    v("wavelength", wavelength, "px at reference width: log-Gabor centre wavelength; in [3, 64]");
+    v("bandwidth", bandwidth, "sigma/f0: width of the log-Gabor radial profile; in (0.2, 0.95)");
+    v("tensor_sigma", tensor_sigma,
+      "px at reference width: structure tensor window sigma; in (0, 20]");
+    v("i0d_amplitude", i0d_amplitude, "step contrast: i0D below it; in (0, 1)");
+    v("i1d_coherence", i1d_coherence, "coherence: i1D above it, else i2D; in [0, 1]");
+    v("spacing", spacing,
+      "px at reference width: minimum distance between primitives; in [1, 100]");
     v("parallel_offset", parallel_offset,
-      "px at reference width: parallel edges this far apart across are sampled separately");
-    v("length", length, "px at reference width: segment length of a primitive");
-    v("colour_offset", colour_offset, "px at reference width: colour sample offset from edge");
-    v("border", border, "px at reference width: margin without primitives");
-    v("line_fit_radius", line_fit_radius, "px at reference width: orientation line-fit radius");
+      "px at reference width: parallel edges this far apart across are sampled separately; in (0, "
+      "spacing]");
+    v("length", length, "px at reference width: segment length of a primitive; in (0, 100]");
+    v("colour_offset", colour_offset,
+      "px at reference width: colour sample offset from edge; in (0, 30]");
+    v("border", border, "px at reference width: margin without primitives; in [0, 200]");
+    v("line_fit_radius", line_fit_radius,
+      "px at reference width: orientation line-fit radius; in (0, 50]");
     v("full_confidence_amplitude", full_confidence_amplitude,
-      "step contrast at which amplitude confidence reaches 1");
+      "step contrast: amplitude at which confidence reaches 1; in (0, inf)");
     v("keep_i2d", keep_i2d, "also place primitives at i2D points");
   }
   void Check() const;  // throws InputError("--set", "primitives.<field>", ...)

@@ -37,12 +37,15 @@ struct RelationOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("max_coplanarity_angle", max_coplanarity_angle, "deg: coplanarity threshold");
-    v("min_joining_angle", min_joining_angle, "deg: reject near-collinear pairs");
-    v("max_colour_distance", max_colour_distance, "Delta E: co-colority threshold");
-    v("min_distance", min_distance, "m: minimum distance between contour centres");
-    v("max_distance", max_distance, "m: maximum distance between contour centres");
-    v("table_distance", table_distance, "m: contours within it of the table plane are on it");
+    v("max_coplanarity_angle", max_coplanarity_angle, "deg: coplanarity threshold; in (0, 90]");
+    v("min_joining_angle", min_joining_angle, "deg: reject near-collinear pairs; in [0, 90)");
+    v("max_colour_distance", max_colour_distance, "Delta E: co-colority threshold; in (0, inf)");
+    v("min_distance", min_distance,
+      "m: minimum distance between contour centres; in [0, max_distance)");
+    v("max_distance", max_distance,
+      "m: maximum distance between contour centres; in (min_distance, inf)");
+    v("table_distance", table_distance,
+      "m: contours within it of the table plane are on it; in [0, inf)");
   }
   void Check() const;  // throws InputError("--set", "relations.<field>", ...)
 };

@@ -22,11 +22,21 @@ nlohmann::json ReadJsonFile(const std::filesystem::path& file) {
   try {
     return nlohmann::json::parse(buffer.str());
   } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is the 1-based offset; give a line number, which is what an editor shows.
+    // e.byte is the 1-based offset of the offending character; give the line and column an
+    // editor shows, and nlohmann's "unexpected ...; expected ..." detail.
     const std::string text = buffer.str();
     const size_t upto = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
     const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(upto), '\n');
-    throw InputError(file.string(), "", fmt::format("malformed JSON at line {}", line));
+    const size_t line_start = upto == 0 ? 0 : text.rfind('\n', upto - 1);
+    const long column =
+        static_cast<long>(upto -
+                          (line_start == std::string::npos || upto == 0 ? 0 : line_start + 1)) +
+        1;
+    std::string detail = e.what();
+    const auto colon = detail.find(": ", detail.find("parse error"));
+    detail = colon == std::string::npos ? "" : ": " + detail.substr(colon + 2);
+    throw InputError(file.string(), "",
+                     fmt::format("malformed JSON at line {}, column {}{}", line, column, detail));
   }
 }
 

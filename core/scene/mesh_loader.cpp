@@ -22,11 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool Inside(const fs::path& file, const fs::path& root) {
-  const fs::path rel = fs::weakly_canonical(file).lexically_relative(fs::weakly_canonical(root));
-  return !rel.empty() && *rel.begin() != "..";
-}
-
 // The material's image texture (diffuse, or glTF base colour) as linear RGB, or empty.
 cv::Mat MaterialTexture(const aiScene& scene, const aiMaterial& material, const fs::path& mesh_file,
                         const MeshLoadOptions& options) {
@@ -57,11 +52,9 @@ cv::Mat MaterialTexture(const aiScene& scene, const aiMaterial& material, const 
     }
     return LinearRgbFromBgr8(bgr);
   }
-  const fs::path texture_file = mesh_file.parent_path() / fs::path(name.C_Str());
-  if (!options.root.empty() && !Inside(texture_file, options.root)) {
-    throw InputError(where, "",
-                     fmt::format("texture '{}' lies outside the scene root '{}'", name.C_Str(),
-                                 options.root.string()));
+  const fs::path texture_file = AbsoluteNormal(mesh_file.parent_path() / fs::path(name.C_Str()));
+  if (!options.paths.Allows(texture_file)) {
+    throw InputError(where, "", options.paths.Refusal(fmt::format("texture '{}'", name.C_Str())));
   }
   return ReadTextureImage(texture_file, where, "");
 }

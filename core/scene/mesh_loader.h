@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "core/scene/scene.h"
+#include "core/scene/scene_paths.h"
 
 namespace ecvgrasp {
 
 struct MeshLoadOptions {
   double scale = 1.0;  // multiplies the file's coordinates (e.g. 0.001 for millimetres)
-  // External texture files must lie inside this folder (empty: no restriction).
-  std::filesystem::path root;
+  // Which external texture files may be read (default: any).
+  ScenePaths paths;
 };
 
 // Loads all meshes of the file (node transforms applied) as one MeshPart per assimp mesh,

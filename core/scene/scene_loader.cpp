@@ -14,6 +14,7 @@
 #include "core/geometry/pose.h"
 #include "core/scene/json_check.h"
 #include "core/scene/mesh_loader.h"
+#include "core/scene/scene_paths.h"
 #include "core/scene/shapes.h"
 #include "core/scene/textures.h"
 
@@ -28,7 +29,7 @@ constexpr const char* kFormat = "ecvgrasp-scene/1";
 // Where relative paths resolve and which folder they may not leave.
 struct PathContext {
   fs::path naming_file;  // the file whose JSON holds the path
-  fs::path root;
+  ScenePaths paths;
 };
 
 fs::path DefaultRoot(const fs::path& file) {
@@ -41,26 +42,14 @@ fs::path DefaultRoot(const fs::path& file) {
   return dir;
 }
 
-fs::path Canonical(const fs::path& p) {
-  std::error_code ec;
-  fs::path c = fs::weakly_canonical(p, ec);
-  return ec ? fs::absolute(p).lexically_normal() : c;
-}
-
-bool IsInside(const fs::path& file, const fs::path& root) {
-  const fs::path rel = Canonical(file).lexically_relative(Canonical(root));
-  return !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
-}
-
-// A path field: resolved against the naming file's folder, kept inside the root.
+// A path field: resolved against the naming file's folder (absolute and lexically normal, so
+// a symlink inside the root stays inside it), allowed by ctx.paths (scene_paths.h).
 fs::path ResolvePath(const JsonNode& node, const PathContext& ctx) {
   const std::string text = node.String();
   if (text.empty()) node.Fail("empty path");
   const fs::path p(text);
-  const fs::path full = Canonical(p.is_absolute() ? p : ctx.naming_file.parent_path() / p);
-  if (!IsInside(full, ctx.root)) {
-    node.Fail(fmt::format("path '{}' leaves the scene root '{}'", text, ctx.root.string()));
-  }
+  const fs::path full = AbsoluteNormal(p.is_absolute() ? p : ctx.naming_file.parent_path() / p);
+  if (!ctx.paths.Allows(full)) node.Fail(ctx.paths.Refusal(fmt::format("path '{}'", text)));
   return full;
 }
 
@@ -202,7 +191,7 @@ std::vector<ShapePart> ParseShape(const JsonNode& node, const PathContext& ctx,
     shape.mesh_file = ResolvePath(mesh, ctx);
     if (auto s = node.Find("scale")) shape.scale = s->Positive();
     try {
-      mesh_parts = LoadMeshFile(shape.mesh_file, {shape.scale, ctx.root});
+      mesh_parts = LoadMeshFile(shape.mesh_file, {shape.scale, ctx.paths});
     } catch (const InputError& e) {
       mesh.Fail(e.what());  // e.what() starts with the mesh file's path
     }
@@ -255,9 +244,17 @@ SceneObject ParseObjectModel(const JsonNode& node, const PathContext& ctx,
   if (object.shape.kind == Shape::Kind::kMesh) {
     if (texture) {
       for (MeshPart& part : mesh_parts) {
+        if (texture->kind == TextureSpec::Kind::kPlain) {
+          // One colour needs no texture coordinates.
+          part.material.albedo = texture->colour;
+          part.material.texture.reset();
+          part.mesh.colours.clear();
+          continue;
+        }
         if (part.mesh.uvs.empty()) {
           texture_node->Fail(
-              fmt::format("mesh '{}' has no texture coordinates", object.shape.mesh_file.string()));
+              fmt::format("mesh '{}' has no texture coordinates (only a \"plain\" texture fits it)",
+                          object.shape.mesh_file.string()));
         }
         // Without a physical UV scale, bake for a square of the part's bounding size.
         Eigen::Vector3f lo = part.mesh.vertices[0], hi = lo;
@@ -302,10 +299,18 @@ SceneObject ParseObjectModel(const JsonNode& node, const PathContext& ctx,
   return object;
 }
 
-SceneObject LoadModelFile(const fs::path& file, const fs::path& root,
+SceneObject LoadModelFile(const fs::path& file, const ScenePaths& paths,
                           const SceneLoadOptions& options) {
   const nlohmann::json json = internal::ReadCheckedJsonFile(file);
-  return ParseObjectModel(JsonNode(json, file.string(), ""), {file, root}, options);
+  return ParseObjectModel(JsonNode(json, file.string(), ""), {file, paths}, options);
+}
+
+ScenePaths PathsFor(const fs::path& file, const SceneLoadOptions& options) {
+  ScenePaths paths;
+  paths.root = options.root.empty() ? DefaultRoot(file) : AbsoluteNormal(options.root);
+  for (const fs::path& dir : options.read_only_roots)
+    paths.read_only.push_back(AbsoluteNormal(dir));
+  return paths;
 }
 
 void ParseCamera(const JsonNode& node, Scene& scene) {
@@ -415,18 +420,17 @@ double LowestPointZ(const SceneObject& object) {
 
 SceneObject LoadObjectModel(const fs::path& model_file, const SceneLoadOptions& options) {
   options.Check();
-  const fs::path file = Canonical(model_file);
-  return LoadModelFile(file, options.root.empty() ? DefaultRoot(file) : Canonical(options.root),
-                       options);
+  const fs::path file = AbsoluteNormal(model_file);
+  return LoadModelFile(file, PathsFor(file, options), options);
 }
 
 Scene LoadScene(const fs::path& scene_file, const SceneLoadOptions& options) {
   options.Check();
-  const fs::path file = Canonical(scene_file);
+  const fs::path file = AbsoluteNormal(scene_file);
   Scene scene;
   scene.file = file;
-  scene.root = options.root.empty() ? DefaultRoot(file) : Canonical(options.root);
-  const PathContext ctx{file, scene.root};
+  const PathContext ctx{file, PathsFor(file, options)};
+  scene.root = ctx.paths.root;
 
   const nlohmann::json json = internal::ReadCheckedJsonFile(file);
   const JsonNode root(json, file.string(), "");
@@ -463,7 +467,7 @@ Scene LoadScene(const fs::path& scene_file, const SceneLoadOptions& options) {
       }
       auto it = model_cache.find(model_file);
       if (it == model_cache.end()) {
-        it = model_cache.emplace(model_file, LoadModelFile(model_file, scene.root, options)).first;
+        it = model_cache.emplace(model_file, LoadModelFile(model_file, ctx.paths, options)).first;
       }
       object = it->second;
       object.model_file = model_file;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "core/scene/scene.h"
 
@@ -13,6 +14,9 @@ struct SceneLoadOptions {
   // Folder that relative paths may not leave. Empty: the nearest folder, from the scene
   // file's own upwards, that holds an `objects/` folder; else the scene file's folder.
   std::filesystem::path root;
+  // Further folders a scene may read meshes, models and textures from, by absolute or
+  // relative path (`--scene-root DIR`); see scene_paths.h.
+  std::vector<std::filesystem::path> read_only_roots;
   // Texture resolution for procedural textures, texels per metre.
   double texels_per_metre = 2000;
   int max_texture_side = 2048;  // texels, cap on either side of a baked texture

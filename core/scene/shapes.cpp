@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/scene/shapes.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -231,6 +233,32 @@ std::vector<ShapePart> TessellateRevolution(const std::vector<Eigen::Vector2d>& 
     if (!inside.mesh.triangles.empty()) parts.push_back(std::move(inside));
   }
   return parts;
+}
+
+std::string DescribeShape(const Shape& shape) {
+  switch (shape.kind) {
+    case Shape::Kind::kBox:
+      return fmt::format("box {:.1f} x {:.1f} x {:.1f} cm", shape.box_size.x() * 100,
+                         shape.box_size.y() * 100, shape.box_size.z() * 100);
+    case Shape::Kind::kCylinder:
+      return fmt::format("cylinder r {:.1f} cm, h {:.1f} cm", shape.radius * 100,
+                         shape.height * 100);
+    case Shape::Kind::kRevolution: {
+      double lo = 0, hi = 0;
+      if (!shape.profile.empty()) {
+        lo = hi = shape.profile.front().y();
+        for (const Eigen::Vector2d& p : shape.profile) {
+          lo = std::min(lo, p.y());
+          hi = std::max(hi, p.y());
+        }
+      }
+      return fmt::format("revolution, {} profile points, {:.1f} cm tall{}", shape.profile.size(),
+                         (hi - lo) * 100, shape.open_top ? ", open top" : "");
+    }
+    case Shape::Kind::kMesh:
+      return fmt::format("mesh {} x {}", shape.mesh_file.filename().string(), shape.scale);
+  }
+  return "shape";
 }
 
 }  // namespace ecvgrasp

@@ -39,4 +39,8 @@ std::vector<ShapePart> TessellateRevolution(const std::vector<Eigen::Vector2d>& 
                                             int segments, bool open_top, double wall,
                                             double crease_deg = 40.0);
 
+// One line for people: "box 6.0 x 9.0 x 20.0 cm", "cylinder r 3.3 cm, h 12.0 cm",
+// "revolution, 7 profile points, 8.0 cm tall, open top", "mesh carton.obj x 0.001".
+std::string DescribeShape(const Shape& shape);
+
 }  // namespace ecvgrasp

@@ -38,18 +38,20 @@ struct DisparityOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("z_min", z_min, "m: nearest depth searched");
-    v("z_max", z_max, "m: farthest depth searched");
-    v("block_size", block_size, "px: odd SGBM window size");
-    v("uniqueness", uniqueness, "%: margin of the best match over the second best");
-    v("lr_max_diff", lr_max_diff, "px: left-right consistency tolerance");
-    v("speckle_window", speckle_window, "px^2 at 1280 width: speckle filter size, 0 = off");
-    v("speckle_range", speckle_range, "px: disparity variation inside a speckle");
-    v("p1_factor", p1_factor, "SGBM P1 / block_size^2");
-    v("p2_factor", p2_factor, "SGBM P2 / block_size^2 (> p1_factor)");
+    v("z_min", z_min, "m: nearest depth searched; in (0, z_max)");
+    v("z_max", z_max, "m: farthest depth searched; in (z_min, inf)");
+    v("block_size", block_size, "px: SGBM window size, odd; in [1, 31]");
+    v("uniqueness", uniqueness, "%: margin of the best match over the second best; in [0, 100]");
+    v("lr_max_diff", lr_max_diff, "px: left-right consistency tolerance (-1 = off); in [-1, inf)");
+    v("speckle_window", speckle_window,
+      "px^2 at 1280 width: speckle filter size (0 = off); in [0, inf)");
+    v("speckle_range", speckle_range, "px: disparity variation inside a speckle; in [0, inf)");
+    v("p1_factor", p1_factor, "SGBM P1 / block_size^2; in [0, p2_factor)");
+    v("p2_factor", p2_factor, "SGBM P2 / block_size^2; in (p1_factor, inf)");
     v("three_way", three_way, "use SGBM's 3-way mode");
     v("pad_left", pad_left, "pad the pair on the left so the left band gets disparities");
-    v("min_texture", min_texture, "grey levels/px: mean |gradient| needed to keep a match");
+    v("min_texture", min_texture,
+      "grey levels/px: mean |gradient| needed to keep a match; in [0, inf)");
   }
   void Check() const;  // throws InputError("--set", "disparity.<field>", ...)
 };

@@ -30,12 +30,13 @@ struct SurfaceOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("max_normal_angle_deg", max_normal_angle_deg, "deg: max normal angle of linked surflings");
+    v("max_normal_angle_deg", max_normal_angle_deg,
+      "deg: max normal angle of linked surflings; in (0, 180]");
     v("max_plane_distance_spacings", max_plane_distance_spacings,
-      "grid spacings: max point-to-plane distance of linked surflings");
+      "grid spacings: max point-to-plane distance of linked surflings; in (0, inf)");
     v("max_step_spacings", max_step_spacings,
-      "grid spacings: max offset between linked surflings' planes where they meet");
-    v("corner_angle_deg", corner_angle_deg, "deg: boundary turn that marks a corner");
+      "grid spacings: max offset between linked surflings' planes where they meet; in (0, inf)");
+    v("corner_angle_deg", corner_angle_deg, "deg: boundary turn that marks a corner; in (0, 180]");
   }
   void Check() const;  // throws InputError("--set", "surfaces.<field>", ...)
 };

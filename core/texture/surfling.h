@@ -29,11 +29,15 @@ struct SurflingOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("colour_delta_e", colour_delta_e, "CIELAB Delta E: max colour difference in a pool");
-    v("target_texlets", target_texlets, "texlets: k-means target size of a surfling");
-    v("min_texlets", min_texlets, "texlets: smallest surfling (smaller pools are dropped)");
-    v("max_texlets", max_texlets, "texlets: largest surfling");
-    v("kmeans_iterations", kmeans_iterations, "k-means iterations at most");
+    v("colour_delta_e", colour_delta_e,
+      "CIELAB Delta E: max colour difference in a pool; in [0, inf)");
+    v("target_texlets", target_texlets,
+      "texlets: k-means target size of a surfling; in [min_texlets, max_texlets]");
+    v("min_texlets", min_texlets,
+      "texlets: smallest surfling (smaller pools are dropped); in [1, inf)");
+    v("max_texlets", max_texlets, "texlets: largest surfling, at least 2 * min_texlets - 1");
+    v("kmeans_iterations", kmeans_iterations,
+      "iterations: k-means iterations at most; in [1, inf)");
     v("seed", seed, "k-means initialisation seed");
   }
   void Check() const;  // throws InputError("--set", "surflings.<field>", ...)

@@ -28,12 +28,16 @@ struct TableOptions {
   template <class V>
   void Visit(V&& v) {
     v("use_calibration", use_calibration, "use the calibration's table plane when given");
-    v("on_table_tolerance", on_table_tolerance, "m: height above the plane still on it");
-    v("ransac_iterations", ransac_iterations, "RANSAC hypotheses");
-    v("ransac_inlier_distance", ransac_inlier_distance, "m: RANSAC inlier distance");
-    v("ransac_max_angle_deg", ransac_max_angle_deg, "deg: RANSAC inlier normal tolerance");
-    v("min_inlier_fraction", min_inlier_fraction, "fraction of texlets needed for a table");
-    v("is_table_max_angle_deg", is_table_max_angle_deg, "deg: table surface normal tolerance");
+    v("on_table_tolerance", on_table_tolerance,
+      "m: height above the plane still on it; in [0, inf)");
+    v("ransac_iterations", ransac_iterations, "hypotheses: RANSAC hypotheses; in [1, inf)");
+    v("ransac_inlier_distance", ransac_inlier_distance, "m: RANSAC inlier distance; in (0, inf)");
+    v("ransac_max_angle_deg", ransac_max_angle_deg,
+      "deg: RANSAC inlier normal tolerance; in (0, 180]");
+    v("min_inlier_fraction", min_inlier_fraction,
+      "fraction: of texlets needed for a table; in [0, 1]");
+    v("is_table_max_angle_deg", is_table_max_angle_deg,
+      "deg: table surface normal tolerance; in (0, 180]");
     v("seed", seed, "RANSAC seed");
   }
   void Check() const;  // throws InputError("--set", "table.<field>", ...)

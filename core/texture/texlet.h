@@ -35,16 +35,21 @@ struct TexletOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("cell_radius", cell_radius, "px at 1280 width: hexagon radius");
-    v("min_valid_fraction", min_valid_fraction, "fraction of cell pixels with disparity");
-    v("min_cell_fraction", min_cell_fraction, "fraction of a hexagon inside the image");
-    v("inlier_tolerance", inlier_tolerance, "px: disparity residual to the cell plane");
-    v("min_inlier_fraction", min_inlier_fraction, "fraction of valid pixels on the cell plane");
-    v("link_max_spacings", link_max_spacings, "grid spacings: max 3D distance of a link");
+    v("cell_radius", cell_radius, "px at 1280 width: hexagon radius; in [2, 64]");
+    v("min_valid_fraction", min_valid_fraction,
+      "fraction: of cell pixels with disparity; in [0, 1]");
+    v("min_cell_fraction", min_cell_fraction, "fraction: of a hexagon inside the image; in [0, 1]");
+    v("inlier_tolerance", inlier_tolerance,
+      "px: disparity residual to the cell plane; in (0, inf)");
+    v("min_inlier_fraction", min_inlier_fraction,
+      "fraction: of valid pixels on the cell plane; in [0, 1]");
+    v("link_max_spacings", link_max_spacings,
+      "grid spacings: max 3D distance of a link; in (0, inf)");
     v("link_use_orientation", link_use_orientation, "links also need similar normals");
-    v("link_max_angle_deg", link_max_angle_deg, "deg: max normal change across a link");
+    v("link_max_angle_deg", link_max_angle_deg,
+      "deg: max normal change across a link; in (0, 180]");
     v("link_max_step_spacings", link_max_step_spacings,
-      "grid spacings: max offset of the two planes where a link meets");
+      "grid spacings: max offset of the two planes where a link meets; in (0, inf)");
   }
   void Check() const;  // throws InputError("--set", "texlets.<field>", ...)
 };

@@ -19,11 +19,11 @@ struct RenderOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("spp", samples_per_pixel, "anti-aliasing samples per pixel (>= 1)");
+    v("spp", samples_per_pixel, "samples: anti-aliasing samples per pixel; in [1, 256]");
     v("shadows", shadows, "cast shadow rays");
     v("noise", noise, "apply the scene's sensor noise");
-    v("threads", threads, "worker threads, 0 = all cores");
-    v("exposure", exposure, "linear gain from irradiance to sensor level, > 0");
+    v("threads", threads, "threads: worker threads (0 = all cores); in [0, inf)");
+    v("exposure", exposure, "gain: linear gain from irradiance to sensor level; in (0, inf)");
   }
   void Check() const;  // throws InputError naming the field
 };

@@ -1,2 +1,5 @@
 ecvgrasp_test(cli_test SOURCES cli_test.cpp DEPS ecv_io ecv_grasp_file nlohmann_json::nlohmann_json)
 add_dependencies(cli_test ecvgrasp)
+ecvgrasp_test(options_doc_test SOURCES options_doc_test.cpp DEPS ecv_app)
+ecvgrasp_test(cli_user_test SOURCES cli_user_test.cpp DEPS ecv_scene ecv_texture)
+add_dependencies(cli_user_test ecvgrasp)

@@ -137,7 +137,7 @@ TEST(MeshLoader, CorruptAndEmptyFilesAreInputErrors) {
 
 TEST(MeshLoader, CommittedTexturedCarton) {
   const std::vector<MeshPart> parts = LoadMeshFile(
-      testing::ScenesDir() / "objects/meshes/carton.obj", {0.001, testing::ScenesDir()});
+      testing::ScenesDir() / "objects/meshes/carton.obj", {0.001, {testing::ScenesDir(), {}}});
   const Bounds b = Measure(parts);
   EXPECT_EQ(b.triangles, 16u);  // 4 walls, 2 roof slopes, bottom as quads; 2 gables
   EXPECT_TRUE(b.lo.isApprox(Eigen::Vector3f(-0.035f, -0.035f, 0.0f), 1e-5f)) << b.lo.transpose();
@@ -164,7 +164,14 @@ TEST(MeshLoader, GltfAndGlbWithTextures) {
 TEST(MeshLoader, ExternalTextureOutsideRootIsRejected) {
   const fs::path file = "/usr/share/assimp/models/glTF/BoxTextured-glTF/BoxTextured.gltf";
   ASSERT_TRUE(fs::exists(file)) << "install Debian's assimp-testmodels";
-  EXPECT_THROW(LoadMeshFile(file, {1.0, testing::ScratchDir()}), InputError);
+  try {
+    LoadMeshFile(file, {1.0, {testing::ScratchDir(), {}}});
+    FAIL() << "read a texture outside the scene root";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--scene-root"), std::string::npos) << e.what();
+  }
+  // Allowed by a read-only folder (--scene-root).
+  EXPECT_NO_THROW(LoadMeshFile(file, {1.0, {testing::ScratchDir(), {"/usr/share/assimp"}}}));
 }
 
 }  // namespace

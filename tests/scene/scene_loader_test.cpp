@@ -260,6 +260,46 @@ TEST(Placement, ImageTextureIsTheFileInLinearRgb) {
   EXPECT_EQ(right, cv::Vec3f(0, 0, 0));
 }
 
+// A scene whose only object is a mesh at `mesh` (as written in the JSON).
+fs::path WriteMeshScene(const fs::path& dir, const std::string& mesh) {
+  return WriteScene(dir, R"([{"model": {"name": "m", "shape": {"mesh": ")" + mesh +
+                             R"(", "scale": 0.05}, "mass": 0.1, "friction": 0.5,
+      "texture": {"kind": "plain", "colour": "#808080"}}, "position": [0, 0]}])");
+}
+
+constexpr const char* kPackagedPly = "/usr/share/assimp/models/PLY/cube.ply";
+
+TEST(ScenePaths, AbsoluteMeshNeedsAnAllowedFolderAndTheErrorSaysHow) {
+  ASSERT_TRUE(fs::exists(kPackagedPly)) << "install Debian's assimp-testmodels";
+  const fs::path dir = testing::ScratchDir();
+  const fs::path scene = WriteMeshScene(dir, kPackagedPly);
+  try {
+    LoadScene(scene);
+    FAIL() << "read a mesh outside the scene root";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "objects[0].model.shape.mesh");
+    EXPECT_NE(std::string(e.what()).find("--scene-root"), std::string::npos) << e.what();
+  }
+  SceneLoadOptions allow;
+  allow.read_only_roots = {"/usr/share/assimp/models"};
+  const Scene s = LoadScene(scene, allow);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_FALSE(s.objects[0].parts.empty());
+}
+
+TEST(ScenePaths, SymlinkInsideTheRootIsFollowedButDotDotStillCannotEscape) {
+  ASSERT_TRUE(fs::exists(kPackagedPly)) << "install Debian's assimp-testmodels";
+  const fs::path dir = testing::ScratchDir();
+  fs::create_directories(dir / "inner");
+  fs::create_symlink("/usr/share/assimp/models/PLY", dir / "meshes");
+  EXPECT_NO_THROW(LoadScene(WriteMeshScene(dir, "meshes/cube.ply")));
+  // The same file by a relative path that climbs out of the root is refused.
+  std::string climb;
+  for (auto it = dir.begin(); it != dir.end(); ++it) climb += "../";
+  climb += fs::relative(kPackagedPly, "/").string();
+  EXPECT_THROW(LoadScene(WriteMeshScene(dir, climb)), InputError);
+}
+
 TEST(Placement, OptionsAreChecked) {
   SceneLoadOptions options;
   options.texels_per_metre = 0;
