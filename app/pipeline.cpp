@@ -39,7 +39,13 @@ nlohmann::json OptionCatalogue(const PipelineOptions& options) {
                         {"branch", b == branch_of.end() ? o.stage : b->second},
                         {"options", nlohmann::json::array()}});
     }
+    // Shown as text on the page (a mustache bool would render as nothing).
+    auto text = [](const nlohmann::json& v) {
+      return v.is_number_float() ? fmt::format("{:.4g}", v.get<double>()) : v.dump();
+    };
     stages.back()["options"].push_back({{"name", o.name},
+                                        {"value_text", text(o.value)},
+                                        {"default_text", text(defaults[i].value)},
                                         {"type", o.type},
                                         {"value", o.value},
                                         {"default", defaults[i].value},

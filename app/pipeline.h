@@ -48,8 +48,8 @@ PipelineOptions MakePipelineOptions(const std::vector<std::string>& set);
 // {stage: {option: value}} for every stage, as used.
 nlohmann::json PipelineOptionsToJson(const PipelineOptions& options);
 // Every stage and option documented, for `ecvgrasp options` and the page's Configuration:
-// [{"stage", "branch", "options": [{"name", "type", "value", "default", "changed", "unit", "range",
-// "meaning"}]}], in declaration order.
+// [{"stage", "branch", "options": [{"name", "type", "value", "default", "value_text",
+// "default_text", "changed", "unit", "range", "meaning"}]}], in declaration order.
 nlohmann::json OptionCatalogue(const PipelineOptions& options);
 
 // What the stages have produced so far on one frame; each stage reads earlier members and

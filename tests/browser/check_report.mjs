@@ -7,7 +7,7 @@
 //     folders beside it, or fewer than its own "N scene(s)" line says;
 //   - layer images that are not the layers' own: two layers showing the same file or the same
 //     pixels, or a layer other than "left" showing the stereo pair's left.png or right.png;
-//   - a scene page without its Configuration section (the options of every stage as JSON, equal
+//   - a scene page without its Configuration section (a table of every stage's options equal
 //     to options.json) or without its machine-readable files (hierarchy.json with the seven
 //     hierarchy keys, calib.yml, options.json) linked and present;
 //   - markup that does not belong to the report: inline scripts, on* event attributes, elements
@@ -153,26 +153,36 @@ for (const link of links) {
   }
   if (layerImages.length !== buttons.length) problems.push(`${link}: ${buttons.length} layer buttons but ${layerImages.length} layer panels`);
 
-  // The Configuration section: every stage's options, the same as options.json.
+  // The Configuration section: one table per stage, every option with its value (as on the
+  // page, 4 significant digits), unit, range and meaning; the same options as options.json.
   const config = await page.evaluate(() => {
     const s = document.querySelector('section#config');
     if (!s) return null;
     const h = s.querySelector('h2');
-    const pre = s.querySelector('pre');
-    return { heading: h ? h.textContent.trim() : '', json: pre ? pre.textContent : null };
+    const stages = {};
+    for (const t of s.querySelectorAll('table.options')) {
+      const stage = t.dataset.stage;
+      stages[stage] = {};
+      for (const tr of t.querySelectorAll('tbody tr')) {
+        const cells = [...tr.querySelectorAll('td')].map((td) => td.textContent.trim());
+        stages[stage][cells[0]] = { value: cells[1], unit: cells[3], range: cells[4], meaning: cells[5] };
+      }
+    }
+    return { heading: h ? h.textContent.trim() : '', stages };
   });
-  let configJson = null;
+  let configStages = null;
   if (!config) problems.push(`${link}: no Configuration section`);
   else {
     if (config.heading !== 'Configuration') problems.push(`${link}: the configuration section's heading is "${config.heading}"`);
-    try {
-      configJson = JSON.parse(config.json);
-      const stages = Object.keys(configJson);
-      if (stages.length === 0 || !stages.every((s) => configJson[s] && typeof configJson[s] === 'object' && Object.keys(configJson[s]).length > 0)) {
-        problems.push(`${link}: the Configuration section does not list every stage's options`);
+    configStages = config.stages;
+    const names = Object.keys(configStages);
+    if (names.length === 0 || !names.every((st) => Object.keys(configStages[st]).length > 0)) {
+      problems.push(`${link}: the Configuration section does not list every stage's options`);
+    }
+    for (const st of names) {
+      for (const [opt, row] of Object.entries(configStages[st])) {
+        if (!row.meaning) problems.push(`${link}: option ${opt} has no meaning on the page`);
       }
-    } catch (e) {
-      problems.push(`${link}: the Configuration section holds no JSON options (${e.message})`);
     }
   }
   // The machine-readable files beside the page: linked, present, readable.
@@ -190,8 +200,20 @@ for (const link of links) {
     } else if (f === 'options.json') {
       try {
         const o = JSON.parse(text);
-        if (configJson && JSON.stringify(o) !== JSON.stringify(configJson)) {
-          problems.push(`${link}: options.json differs from the Configuration section`);
+        if (configStages) {
+          const same = (shown, v) => typeof v === 'number'
+            ? Math.abs(Number(shown) - v) <= 1e-3 * Math.max(1, Math.abs(v)) : shown === String(v);
+          const listed = Object.keys(configStages).sort().join(',');
+          if (listed !== Object.keys(o).sort().join(',')) {
+            problems.push(`${link}: the Configuration section's stages (${listed}) differ from options.json's`);
+          }
+          for (const [st, opts] of Object.entries(o)) {
+            for (const [name, v] of Object.entries(opts)) {
+              const row = configStages[st] && configStages[st][`${st}.${name}`];
+              if (!row) problems.push(`${link}: the Configuration section lacks ${st}.${name}`);
+              else if (!same(row.value, v)) problems.push(`${link}: ${st}.${name} is ${row.value} on the page but ${v} in options.json`);
+            }
+          }
         }
       } catch (e) { problems.push(`${link}: options.json is not JSON (${e.message})`); }
     } else if (!/^%YAML/.test(text) || !text.includes('P2')) {

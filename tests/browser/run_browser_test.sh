@@ -95,6 +95,11 @@ edit no-configuration "$evil_dir" "$pages"'
   edit(pages[0], (s) => s.replace(/<section id="config">[\s\S]*?<\/section>/, ""));'
 expect_fail no-configuration "no Configuration section" --scenes 1
 
+# 3b. ... and one whose Configuration shows a value options.json does not have.
+edit config-value "$evil_dir" "$pages"'
+  edit(pages[0], (s) => s.replace(/(<td><code>render\.spp<\/code><\/td><td class="num">)[^<]*/, "$1" + "77"));'
+expect_fail config-value "render.spp is 77 on the page" --scenes 1
+
 # 4. A scene page whose machine-readable files are gone (links kept).
 edit no-machine-readable "$evil_dir" "$pages"'
   for (const f of ["hierarchy.json", "options.json", "calib.yml"]) fs.rmSync(path.join(path.dirname(pages[0]), f));'
