@@ -242,17 +242,18 @@ void SurfaceCandidates(const GraspInput& in, const GraspOptions& o, double beta,
 
 void GraspOptions::Check() const {
   if (!(mu >= 0 && mu <= 5)) throw InputError("--set", "grasps.mu", "must be in [0, 5]");
-  if (!(min_span >= 0 && min_span < max_span)) {
-    throw InputError("--set", "grasps.min_span", "must be in [0, max_span)");
-  }
   if (!(max_span > 0 && max_span <= 0.5)) {
     throw InputError("--set", "grasps.max_span", "must be in (0, 0.5] m");
+  }
+  if (!(min_span >= 0 && min_span < max_span)) {
+    throw InputError("--set", "grasps.min_span", "must be in [0, max_span)");
   }
   if (!(pinch_half_width >= 0 && pinch_half_width < 0.05)) {
     throw InputError("--set", "grasps.pinch_half_width", "must be in [0, 0.05) m");
   }
   ik.Check("grasps");
   collision.Check("grasps");
+  contacts.Check("grasps");
 }
 
 GraspSet GenerateGrasps(const GraspInput& in, const HandModel& hand, const GraspOptions& o) {

@@ -4,7 +4,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "core/common/errors.h"
 #include "core/common/units.h"
 #include "core/geometry/plane.h"
 
@@ -79,6 +81,12 @@ void RefineNormals(const Vector3d& plane_normal, double radius,
 }
 
 }  // namespace
+
+void SurfaceContactOptions::Check(const char* stage) const {
+  if (!(refine_radius > 0 && refine_radius <= 0.2)) {
+    throw InputError("--set", std::string(stage) + ".refine_radius", "must be in (0, 0.2] m");
+  }
+}
 
 SurfaceContacts ExtractSurfaceContacts(const Surface& surface,
                                        const std::vector<Surfling>& surflings,

@@ -31,8 +31,9 @@ struct SurfaceContactOptions {
     v("skip_corners", skip_corners, "corner boundary surflings give no contact");
     v("strip_contacts", strips, "one-surfling-wide strips give contacts on both sides");
     v("refine_normals", refine_normals, "contact normals from the local boundary line");
-    v("refine_radius", refine_radius, "m: neighbourhood of the boundary line fit");
+    v("refine_radius", refine_radius, "m: neighbourhood of the boundary line fit; in (0, 0.2]");
   }
+  void Check(const char* stage) const;  // throws InputError("--set", "<stage>.<field>", ...)
 };
 
 struct SurfaceContact {

@@ -325,16 +325,20 @@ void CheckFinite(const Vector3d& v, const char* what) {
 
 void HandIkOptions::Check(const char* stage) const {
   const std::string s = stage;
-  if (yaw_steps < 4) throw InputError("--set", s + ".ik_yaw_steps", "must be at least 4");
-  if (max_yaw_candidates < 1) {
-    throw InputError("--set", s + ".ik_max_yaw_candidates", "must be at least 1");
+  if (!(yaw_steps >= 4 && yaw_steps <= 3600)) {
+    throw InputError("--set", s + ".ik_yaw_steps", "must be in [4, 3600]");
   }
-  if (offset_steps < 1) throw InputError("--set", s + ".ik_offset_steps", "must be at least 1");
+  if (!(max_yaw_candidates >= 1 && max_yaw_candidates <= yaw_steps)) {
+    throw InputError("--set", s + ".ik_max_yaw_candidates", "must be in [1, ik_yaw_steps]");
+  }
+  if (!(offset_steps >= 1 && offset_steps <= 1000)) {
+    throw InputError("--set", s + ".ik_offset_steps", "must be in [1, 1000]");
+  }
   if (!(offset_range >= 0 && offset_range < 0.2)) {
     throw InputError("--set", s + ".ik_offset_range", "must be in [0, 0.2) m");
   }
-  if (standoff_steps < 2) {
-    throw InputError("--set", s + ".ik_standoff_steps", "must be at least 2");
+  if (!(standoff_steps >= 2 && standoff_steps <= 1000)) {
+    throw InputError("--set", s + ".ik_standoff_steps", "must be in [2, 1000]");
   }
 }
 
