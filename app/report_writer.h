@@ -32,7 +32,7 @@ struct ScenePageInput {
   std::vector<ReportLayer> layers;     // in display order; grouped by branch
   std::vector<std::pair<std::string, std::string>> summary;  // counts and timings
   nlohmann::json hierarchy;                                  // written as hierarchy.json
-  nlohmann::json options;           // written as options.json
+  nlohmann::json options;                                    // written as options.json
   nlohmann::json option_catalogue;  // OptionCatalogue(): shown on the page with units
   std::vector<std::pair<std::string, nlohmann::json>> files;  // more JSON files beside it
   std::vector<ReportTable> tables;                            // the stages' tables

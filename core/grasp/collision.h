@@ -27,8 +27,10 @@ struct CollisionOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("collision_margin", margin, "m: depth inside the hand at which a feature collides; in [0, 0.05)");
-    v("occupied_depth", occupied_depth, "m: space behind each texlet counted as occupied; in [0, 0.3]");
+    v("collision_margin", margin,
+      "m: depth inside the hand at which a feature collides; in [0, 0.05)");
+    v("occupied_depth", occupied_depth,
+      "m: space behind each texlet counted as occupied; in [0, 0.3]");
     v("occupied_step", occupied_step, "m: sample step along the occupied columns; in (0.001, 0.1]");
     v("table_margin", table_margin, "m: allowed dip below the table plane; in [0, 0.05)");
   }

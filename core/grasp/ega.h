@@ -42,7 +42,8 @@ struct GraspOptions {
     v("mu", mu, "Coulomb friction coefficient of the friction-cone tests; in [0, 5]");
     v("max_span", max_span, "m: largest contact distance the hand spans; in (0, 0.5]");
     v("min_span", min_span, "m: smallest contact distance of a grasp; in [0, max_span)");
-    v("pinch_half_width", pinch_half_width, "m: pinch contacts to each side of the edge; in [0, 0.05)");
+    v("pinch_half_width", pinch_half_width,
+      "m: pinch contacts to each side of the edge; in [0, 0.05)");
     v("edge_grasps", edge_grasps, "generate the edge EGAs (e2EGA1-3)");
     v("surface_grasps", surface_grasps, "generate the surface EGAs (s2EGA1, s3EGA1, s2EGA3)");
     v("check_collisions", check_collisions, "discard grasps colliding with the visual scene");

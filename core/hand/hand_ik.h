@@ -35,10 +35,12 @@ struct HandIkOptions {
   template <class V>
   void Visit(V&& v) {
     v("ik_yaw_steps", yaw_steps, "steps over 360 deg of hand yaw (three-finger IK); in [4, 3600]");
-    v("ik_max_yaw_candidates", max_yaw_candidates, "yaws tried before a grasp is unreachable; in [1, ik_yaw_steps]");
+    v("ik_max_yaw_candidates", max_yaw_candidates,
+      "yaws tried before a grasp is unreachable; in [1, ik_yaw_steps]");
     v("ik_offset_steps", offset_steps, "palm offsets tried (two-finger IK); in [1, 1000]");
     v("ik_offset_range", offset_range, "m: +- range of palm offsets (two-finger IK); in [0, 0.2)");
-    v("ik_standoff_steps", standoff_steps, "palm stand-offs tried along the approach; in [2, 1000]");
+    v("ik_standoff_steps", standoff_steps,
+      "palm stand-offs tried along the approach; in [2, 1000]");
   }
   void Check(const char* stage) const;  // throws InputError("--set", "<stage>.<field>", ...)
 };
@@ -80,7 +82,8 @@ struct GraspIkOptions {
   template <class V>
   void Visit(V&& v) {
     v("tip_depth", tip_depth, "m: fingertips past the contacts along the approach; in [0, 0.1)");
-    v("preshape_opening", preshape_opening, "m: pre-shape opening beyond each contact; in [0, 0.1)");
+    v("preshape_opening", preshape_opening,
+      "m: pre-shape opening beyond each contact; in [0, 0.1)");
     ik.Visit(v);
   }
   void Check(const char* stage) const;
