@@ -2,6 +2,7 @@
 # Dependencies point one way: common <- geometry <- io <- scene <- stereo <- edges, texture;
 # hand depends only on geometry; grasp on hand, edges, texture (its file type alone on hand
 # and scene); sim on scene, hand and the grasp file type.
+# evaluation (the benchmark statistics) on sim.
 add_subdirectory(common)
 add_subdirectory(geometry)
 add_subdirectory(io)
@@ -12,3 +13,4 @@ add_subdirectory(texture)
 add_subdirectory(hand)
 add_subdirectory(grasp)
 add_subdirectory(sim)
+add_subdirectory(evaluation)

@@ -68,6 +68,7 @@ endif()
 endfunction()
 
 add_subdirectory(testing)
-foreach(dir common geometry io scene stereo edges texture hand grasp sim render app browser)
+foreach(dir common geometry io scene stereo edges texture hand grasp sim evaluation render app
+    browser)
   add_subdirectory(${dir})
 endforeach()
