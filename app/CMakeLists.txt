@@ -17,7 +17,8 @@ ecvgrasp_library(ecv_app SOURCES commands.cpp pipeline.cpp report_writer.cpp sta
                          stages/input.cpp stages/edges.cpp stages/texture.cpp stages/grasps.cpp
                          ${EMBEDDED_CPP}
                  DEPS ecv_scene ecv_render_embree ecv_stereo ecv_edges ecv_texture ecv_overlay_gt
-                      ecv_overlay_edges ecv_overlay_texture ecv_overlay_grasp ecv_grasp ecv_io spdlog::spdlog fmt::fmt)
+                      ecv_overlay_edges ecv_overlay_texture ecv_overlay_grasp ecv_grasp ecv_io ecv_sim
+                      spdlog::spdlog fmt::fmt)
 target_include_directories(ecv_app SYSTEM PRIVATE ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(ecv_app PRIVATE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

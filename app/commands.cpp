@@ -21,6 +21,9 @@
 #include "core/scene/scene_loader.h"
 #include "core/scene/scene_warnings.h"
 #include "core/scene/shapes.h"
+#include "core/sim/trial_grasps.h"
+#include "core/sim/trial_io.h"
+#include "core/sim/trial_runner.h"
 #include "core/stereo/rectify.h"
 #include "render/embree/stereo_renderer.h"
 
@@ -310,6 +313,79 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
   WriteIndexPage(staged.path(), index);
   staged.Commit();
   return staged.final_path() / "index.html";
+}
+
+namespace {
+
+// "trials 12/40, 3.1/s, ETA 9 s" at most every two seconds, and at the end.
+class TrialProgressLine {
+ public:
+  explicit TrialProgressLine(std::string what) : what_(std::move(what)) {}
+  void operator()(const TrialProgress& p) {
+    if (p.done < p.total && p.elapsed_seconds < last_ + 2.0) return;
+    last_ = p.elapsed_seconds;
+    const double rate = p.elapsed_seconds > 0 ? p.done / p.elapsed_seconds : 0.0;
+    const double eta = rate > 0 ? (p.total - p.done) / rate : 0.0;
+    spdlog::info("{}: trials {}/{}, {:.1f}/s, ETA {:.0f} s", what_, p.done, p.total, rate, eta);
+  }
+
+ private:
+  std::string what_;
+  double last_ = -1e9;
+};
+
+}  // namespace
+
+void RunTrialCommand(const fs::path& scene_file, const fs::path& grasps_file, const fs::path& out,
+                     int jobs, const CommonArgs& common) {
+  const PipelineOptions options = MakePipelineOptions(common.set);
+  if (jobs < 0) throw InputError("trial", "--jobs", "must be >= 0 (0: every core)");
+  // Read and check every input before the output folder is touched. Textures play no part
+  // in physics: baked coarsely.
+  SceneLoadOptions load;
+  load.texels_per_metre = 20;
+  load.read_only_roots = common.scene_roots;
+  Scene scene = LoadScene(scene_file, load);
+  if (common.seed) scene.seed = *common.seed;
+  const GraspFile file = ReadGraspFile(grasps_file);
+  const std::vector<TrialGrasp> grasps = TrialGraspsFromFile(file, scene, grasps_file.string());
+  const SimSceneModel model = MakeSimSceneModel(scene, options.sim);
+  const HandModel hand = MakeSdh2();
+
+  StagedOutputDir staged(out);
+  fs::create_directories(staged.path() / "frames");
+  std::vector<std::string> frames(grasps.size());
+  TrialRunnerOptions runner;
+  runner.jobs = jobs;
+  runner.on_trial = [&](int i, const TrialRun& run) {
+    if (run.frames.frames.empty()) return;
+    frames[i] = fmt::format("frames/{}.frames", grasps[i].id);
+    WriteTrialFrames(staged.path() / frames[i], run.frames);
+  };
+  TrialProgressLine progress(scene.name);
+  runner.on_progress = [&](const TrialProgress& p) { progress(p); };
+  spdlog::info("{}: {} grasps from {}", scene.name, grasps.size(), grasps_file.string());
+  const TrialBatch batch = RunTrials(model, hand, grasps, options.sim, runner);
+
+  TrialsFileInfo info{scene.name, scene_file.string(), grasps_file.string(),
+                      OptionsToJson(options.sim)};
+  WriteJsonFile(staged.path() / "trials.json", TrialsToJson(info, batch.results, frames));
+  WriteTextFile(staged.path() / "trials.csv", TrialsToCsv(scene.name, batch.results, frames));
+  // Wall-clock figures vary from run to run, so they stay out of the results files.
+  nlohmann::json timings;
+  timings["wall_seconds"] = batch.wall_seconds;
+  timings["trials_per_second"] = batch.wall_seconds > 0 ? grasps.size() / batch.wall_seconds : 0;
+  timings["jobs"] = batch.jobs;
+  nlohmann::json rows = nlohmann::json::array();
+  for (size_t i = 0; i < grasps.size(); ++i) {
+    rows.push_back({{"grasp_id", grasps[i].id}, {"wall_ms", batch.wall_ms[i]}});
+  }
+  timings["trials"] = std::move(rows);
+  WriteJsonFile(staged.path() / "timings.json", timings);
+  staged.Commit();
+  const TrialSummary all = SummariseByType(batch.results).at("all");
+  spdlog::info("{}: {} trials, {} successes of {} attempts; wrote {}", scene.name, all.trials,
+               all.successes, all.attempts, staged.final_path().string());
 }
 
 fs::path RunDemo(const fs::path& out, const CommonArgs& common) {

@@ -53,6 +53,12 @@ std::filesystem::path RunReport(const std::vector<std::filesystem::path>& scenes
                                 const std::optional<AnalyzeInput>& pair,
                                 const std::filesystem::path& out, const CommonArgs& common,
                                 const std::string& title, const std::string& pair_name = "");
+// Simulates every grasp of a grasp file (DESIGN section 7, ours or another planner's) on the
+// scene's true geometry: trials.csv, trials.json, timings.json and frames/<grasp id>.frames.
+// jobs = 0: every hardware thread.
+void RunTrialCommand(const std::filesystem::path& scene, const std::filesystem::path& grasps,
+                     const std::filesystem::path& out, int jobs, const CommonArgs& common);
+
 // The embedded default suite (scenes/demo/*.json). Returns the path of index.html.
 std::filesystem::path RunDemo(const std::filesystem::path& out, const CommonArgs& common);
 

@@ -106,6 +106,19 @@ int main(int argc, char** argv) {
                      "Name of the real pair's page (default: from its folder)");
   AddCommon(report, common);
 
+  fs::path grasps;
+  int jobs = 0;
+  CLI::App* trial = app.add_subcommand(
+      "trial",
+      "Simulate the grasps of a grasp file (ours or another planner's, DESIGN section 7) with\n"
+      "the SDH-2 in Bullet on the scene's true geometry: trials.csv, trials.json,\n"
+      "timings.json and frames/<grasp id>.frames (recorded body poses)");
+  trial->add_option("SCENE", scene, "Scene file (ecvgrasp-scene/1 JSON)")->required();
+  trial->add_option("--grasps", grasps, "Grasp file (ecvgrasp-grasps/1 JSON)")->required();
+  trial->add_option("--out", out, "Output folder")->required();
+  trial->add_option("--jobs", jobs, "Parallel trials (default 0: every core)");
+  AddCommon(trial, common);
+
   CLI::App* demo = app.add_subcommand(
       "demo",
       "Run the embedded default suite (scenes/demo) end to end and print the path of its "
@@ -151,6 +164,8 @@ int main(int argc, char** argv) {
       std::cout << index.string() << "\n";
     } else if (options->parsed()) {
       std::cout << ecvgrasp::RunOptions(options_stage, options_json, common);
+    } else if (trial->parsed()) {
+      ecvgrasp::RunTrialCommand(scene, grasps, out, jobs, common);
     } else if (demo->parsed()) {
       const fs::path index = ecvgrasp::RunDemo(out, common);
       std::cout << index.string() << "\n";

@@ -20,6 +20,7 @@
 #include "core/edges/edge_branch.h"
 #include "core/grasp/ega.h"
 #include "core/io/stereo_frame.h"
+#include "core/sim/sim_options.h"
 #include "core/texture/texture_branch.h"
 #include "render/embree/stereo_renderer.h"
 #include "render/overlay/layer.h"
@@ -31,6 +32,7 @@ struct PipelineOptions {
   EdgeBranchOptions edges;
   TextureBranchOptions texture;
   GraspOptions grasps;
+  SimOptions sim;  // grasp trials (trial, report)
   // Every `--set` stage, in the order the report's Configuration section lists them.
   template <class V>
   void VisitStages(V&& v) {
@@ -38,6 +40,7 @@ struct PipelineOptions {
     edges.VisitStages(v);
     texture.VisitStages(v);
     v("grasps", grasps);
+    v("sim", sim);
   }
   void Check() const { CheckStages(*this); }
 };

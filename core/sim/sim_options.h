@@ -55,34 +55,44 @@ struct SimOptions {
   double max_angular_speed = 300.0;  // rad/s: any body spinning faster = sim_failure
   double step_budget_factor = 1.5;   // steps allowed = factor x the protocol's nominal steps
 
+  // Doc strings read "unit: meaning; in [lo, hi]", the range Check() enforces.
   template <class V>
   void Visit(V&& v) {
-    v("time_step", time_step, "s: fixed physics step");
-    v("solver_iterations", solver_iterations, "sequential-impulse iterations per step");
-    v("gravity", gravity, "m/s^2 along -z");
-    v("contact_erp", contact_erp, "[0,1]: penetration fraction corrected per step");
-    v("margin", margin, "m: collision margin of every shape");
-    v("rolling_friction", rolling_friction, "m: rolling resistance lever arm");
-    v("spinning_friction", spinning_friction, "m: torsional friction lever arm");
-    v("round_segments", round_segments, "sides of revolution solids' convex pieces");
-    v("open_extra_deg", open_extra_deg, "deg: extra opening of the start pose");
-    v("close_speed_fraction", close_speed_fraction, "of max joint speed while closing");
-    v("grip_lead_deg", grip_lead_deg, "deg: servo reference lead (stiffness = torque / lead)");
-    v("servo_damping_time", servo_damping_time, "s: servo damping / stiffness");
+    v("time_step", time_step, "s: fixed physics step; in [1e-5, 0.01]");
+    v("solver_iterations", solver_iterations,
+      "iterations: sequential-impulse iterations per step; in [1, 1000]");
+    v("gravity", gravity, "m/s^2: gravity along -z; in [0, 100]");
+    v("contact_erp", contact_erp, "1: fraction of a penetration corrected per step; in [0, 1]");
+    v("margin", margin, "m: collision margin of every shape; in [0, 0.01]");
+    v("rolling_friction", rolling_friction, "m: rolling resistance lever arm; in [0, 0.1]");
+    v("spinning_friction", spinning_friction, "m: torsional friction lever arm; in [0, 0.1]");
+    v("round_segments", round_segments,
+      "sides: polygon of revolution solids' convex pieces; in [8, 256]");
+    v("open_extra_deg", open_extra_deg,
+      "deg: proximal joints opened beyond the pre-shape at the start; in [0, 90]");
+    v("close_speed_fraction", close_speed_fraction,
+      "1: closing speed as a fraction of each joint's maximum; in (0, 1]");
+    v("grip_lead_deg", grip_lead_deg,
+      "deg: servo reference lead (stiffness = grip torque / lead); in (0, 45]");
+    v("servo_damping_time", servo_damping_time, "s: servo damping / stiffness; in [0, 0.1]");
     v("two_finger_torque_share", two_finger_torque_share,
-      "fraction of max torque for fingers 1 and 3 in two-finger grasps");
-    v("curl_distal", curl_distal, "distal joints close too (else they keep the pads square)");
-    v("stall_speed_deg", stall_speed_deg, "deg/s: stalled joint speed");
-    v("stall_time", stall_time, "s: stalled this long = stable");
-    v("close_timeout", close_timeout, "s: no stable grasp by then = miss");
-    v("start_clearance", start_clearance, "m: start-pose distance counted as collision");
-    v("lift_height", lift_height, "m: lift distance");
-    v("lift_time", lift_time, "s: lift duration");
-    v("hold_time", hold_time, "s: hold after lifting");
-    v("frame_rate", frame_rate, "Hz: recorded frames");
-    v("max_linear_speed", max_linear_speed, "m/s: runaway limit");
-    v("max_angular_speed", max_angular_speed, "rad/s: runaway limit");
-    v("step_budget_factor", step_budget_factor, "steps allowed / nominal steps");
+      "1: fraction of max torque for fingers 1 and 3 in two-finger grasps; in (0, 1]");
+    v("curl_distal", curl_distal,
+      "distal joints close too (else they keep the pads parallel to the approach)");
+    v("stall_speed_deg", stall_speed_deg, "deg/s: a joint slower than this is stalled; in (0, 90]");
+    v("stall_time", stall_time, "s: all stalled this long = stable; in (0, 10]");
+    v("close_timeout", close_timeout, "s: no stable grasp by then = miss; in (0, 60]");
+    v("start_clearance", start_clearance,
+      "m: start-pose distance counted as collision; in [0, 0.05]");
+    v("lift_height", lift_height, "m: lift distance; in (0, 1]");
+    v("lift_time", lift_time, "s: lift duration; in (0, 60]");
+    v("hold_time", hold_time, "s: hold after lifting; in [0, 60]");
+    v("frame_rate", frame_rate, "Hz: recorded frames; in (0, 1000]");
+    v("max_linear_speed", max_linear_speed, "m/s: any body faster = sim_failure; in (0, 1e6]");
+    v("max_angular_speed", max_angular_speed,
+      "rad/s: any body spinning faster = sim_failure; in (0, 1e6]");
+    v("step_budget_factor", step_budget_factor,
+      "1: steps allowed / the protocol's nominal steps; in [1, 1000]");
   }
   void Check() const;  // throws InputError("--set", "sim.<field>", ...)
 };

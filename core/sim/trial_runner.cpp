@@ -21,6 +21,7 @@ TrialBatch RunTrials(const SimSceneModel& scene, const HandModel& hand,
   batch.wall_ms.resize(total, 0.0);
   int jobs = runner.jobs > 0 ? runner.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::clamp(jobs, 1, std::max(1, total));
+  batch.jobs = jobs;
 
   std::atomic<int> next{0};
   std::atomic<bool> stop{false};

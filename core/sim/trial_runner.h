@@ -31,6 +31,7 @@ struct TrialBatch {
   std::vector<TrialResult> results;  // in grasp order
   std::vector<double> wall_ms;       // per trial, wall time (not deterministic)
   double wall_seconds = 0;           // whole run
+  int jobs = 1;                      // threads used
 };
 
 // Exceptions from callbacks are rethrown on the calling thread after the workers stop.
