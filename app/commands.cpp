@@ -13,6 +13,7 @@
 
 #include "app/pipeline.h"
 #include "app/report_writer.h"
+#include "app/stages/stages.h"
 #include "core/common/errors.h"
 #include "core/common/options.h"
 #include "core/io/image_io.h"
@@ -217,6 +218,7 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
   WriteJsonFile(staged.path() / "hierarchy.json", result.hierarchy);
   WriteJsonFile(staged.path() / "options.json", PipelineOptionsToJson(options));
   for (const auto& [name, content] : result.files) WriteJsonFile(staged.path() / name, content);
+  WriteRawFiles(staged.path(), result.raw_files);
   staged.Commit();
   spdlog::info("wrote {}", (staged.final_path() / "hierarchy.json").string());
 }
@@ -271,7 +273,8 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
       page.summary.push_back({"render time (s)", fmt::format("{:.2f}", SecondsSince(t0))});
     }
     spdlog::info("[{}/{}] {}: analysing", i + 1, items.size(), item.name);
-    AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/true);
+    AnalysisResult result =
+        AnalyzeFrame(frame, options, /*draw_layers=*/true, item.scene ? &*item.scene : nullptr);
 
     const std::string slug = Slug(item.name, taken);
     const fs::path dir = staged.path() / "scenes" / slug;
@@ -287,6 +290,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     for (auto& s : result.summary) page.summary.push_back(std::move(s));
     page.hierarchy = std::move(result.hierarchy);
     page.files = std::move(result.files);
+    page.raw_files = std::move(result.raw_files);
     page.tables = std::move(result.tables);
     page.options = PipelineOptionsToJson(options);
     page.option_catalogue = OptionCatalogue(options);
@@ -315,27 +319,6 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
   return staged.final_path() / "index.html";
 }
 
-namespace {
-
-// "trials 12/40, 3.1/s, ETA 9 s" at most every two seconds, and at the end.
-class TrialProgressLine {
- public:
-  explicit TrialProgressLine(std::string what) : what_(std::move(what)) {}
-  void operator()(const TrialProgress& p) {
-    if (p.done < p.total && p.elapsed_seconds < last_ + 2.0) return;
-    last_ = p.elapsed_seconds;
-    const double rate = p.elapsed_seconds > 0 ? p.done / p.elapsed_seconds : 0.0;
-    const double eta = rate > 0 ? (p.total - p.done) / rate : 0.0;
-    spdlog::info("{}: trials {}/{}, {:.1f}/s, ETA {:.0f} s", what_, p.done, p.total, rate, eta);
-  }
-
- private:
-  std::string what_;
-  double last_ = -1e9;
-};
-
-}  // namespace
-
 void RunTrialCommand(const fs::path& scene_file, const fs::path& grasps_file, const fs::path& out,
                      int jobs, const CommonArgs& common) {
   const PipelineOptions options = MakePipelineOptions(common.set);
@@ -362,8 +345,7 @@ void RunTrialCommand(const fs::path& scene_file, const fs::path& grasps_file, co
     frames[i] = fmt::format("frames/{}.frames", grasps[i].id);
     WriteTrialFrames(staged.path() / frames[i], run.frames);
   };
-  TrialProgressLine progress(scene.name);
-  runner.on_progress = [&](const TrialProgress& p) { progress(p); };
+  runner.on_progress = TrialProgressLog(scene.name);
   spdlog::info("{}: {} grasps from {}", scene.name, grasps.size(), grasps_file.string());
   const TrialBatch batch = RunTrials(model, hand, grasps, options.sim, runner);
 

@@ -58,9 +58,10 @@ nlohmann::json OptionCatalogue(const PipelineOptions& options) {
 }
 
 AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
-                            bool draw_layers) {
+                            bool draw_layers, const Scene* scene) {
   AnalysisResult result;
   PipelineState state(frame);
+  state.scene = scene;
   std::vector<std::pair<std::string, std::string>> timing_rows;
   for (const PipelineStage& stage : PipelineStages()) {
     if (stage.run) {
@@ -83,6 +84,9 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     }
     if (stage.files) {
       for (auto& f : stage.files(state)) result.files.push_back(std::move(f));
+    }
+    if (stage.raw_files) {
+      for (auto& f : stage.raw_files(state)) result.raw_files.push_back(std::move(f));
     }
     if (draw_layers && stage.tables) {
       for (ReportTable& t : stage.tables(state)) result.tables.push_back(std::move(t));

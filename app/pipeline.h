@@ -20,6 +20,8 @@
 #include "core/edges/edge_branch.h"
 #include "core/grasp/ega.h"
 #include "core/io/stereo_frame.h"
+#include "core/scene/scene.h"
+#include "core/sim/scene_trials.h"
 #include "core/sim/sim_options.h"
 #include "core/texture/texture_branch.h"
 #include "render/embree/stereo_renderer.h"
@@ -32,7 +34,8 @@ struct PipelineOptions {
   EdgeBranchOptions edges;
   TextureBranchOptions texture;
   GraspOptions grasps;
-  SimOptions sim;  // grasp trials (trial, report)
+  SimOptions sim;            // grasp trials (trial, report)
+  SceneTrialOptions trials;  // which of a scene's grasps report simulates
   // Every `--set` stage, in the order the report's Configuration section lists them.
   template <class V>
   void VisitStages(V&& v) {
@@ -41,6 +44,7 @@ struct PipelineOptions {
     texture.VisitStages(v);
     v("grasps", grasps);
     v("sim", sim);
+    v("trials", trials);
   }
   void Check() const { CheckStages(*this); }
 };
@@ -60,9 +64,13 @@ nlohmann::json OptionCatalogue(const PipelineOptions& options);
 struct PipelineState {
   explicit PipelineState(const StereoFrame& f) : frame(f) {}
   const StereoFrame& frame;
+  // The scene's true geometry when a stage may use it (report's trials); null for a real pair
+  // and for analyze.
+  const Scene* scene = nullptr;
   std::optional<EdgeBranchResult> edges;
   std::optional<TextureBranchResult> texture;
   std::optional<GraspSet> grasps;
+  std::optional<SceneTrials> trials;
 };
 
 // One row of a scene's counts; `headline` (short) also makes it a column of the index page.
@@ -86,22 +94,27 @@ struct PipelineStage {
   std::vector<std::pair<std::string, nlohmann::json>> (*files)(const PipelineState&) = nullptr;
   // Tables for the scene page, in display order.
   std::vector<ReportTable> (*tables)(const PipelineState&) = nullptr;
+  // Other files beside hierarchy.json (CSV, binary): (relative path, bytes). Paths with a
+  // folder ("frames/3.frames") are written but not linked from the page.
+  std::vector<std::pair<std::string, std::string>> (*raw_files)(const PipelineState&) = nullptr;
 };
 
 // Every stage, in run order (app/stages/stages.cpp).
 const std::vector<PipelineStage>& PipelineStages();
 
 struct AnalysisResult {
-  nlohmann::json hierarchy = nlohmann::json::object();        // hierarchy.json
-  std::vector<ReportLayer> layers;                            // report layers, in display order
-  std::vector<std::pair<std::string, std::string>> summary;   // counts and timings
-  std::vector<std::pair<std::string, long>> headline_counts;  // for the index table
-  std::vector<std::pair<std::string, nlohmann::json>> files;  // beside hierarchy.json
-  std::vector<ReportTable> tables;                            // scene page tables
+  nlohmann::json hierarchy = nlohmann::json::object();         // hierarchy.json
+  std::vector<ReportLayer> layers;                             // report layers, in display order
+  std::vector<std::pair<std::string, std::string>> summary;    // counts and timings
+  std::vector<std::pair<std::string, long>> headline_counts;   // for the index table
+  std::vector<std::pair<std::string, nlohmann::json>> files;   // beside hierarchy.json
+  std::vector<std::pair<std::string, std::string>> raw_files;  // beside it too (CSV, binary)
+  std::vector<ReportTable> tables;                             // scene page tables
 };
 
-// Runs every stage on the frame. Layers are drawn only when `draw_layers`.
+// Runs every stage on the frame. Layers are drawn only when `draw_layers`. `scene`: the
+// frame's scene when stages may use its true geometry (report: the grasp trials), else null.
 AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
-                            bool draw_layers);
+                            bool draw_layers, const Scene* scene = nullptr);
 
 }  // namespace ecvgrasp

@@ -132,6 +132,10 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
     WriteJsonFile(dir / name, content);
     files.push_back(name);
   }
+  WriteRawFiles(dir, in.raw_files);
+  for (const auto& [name, bytes] : in.raw_files) {
+    if (name.find('/') == std::string::npos) files.push_back(name);
+  }
   const StereoRig& rig = in.frame->rig;
   const nlohmann::json data = {
       {"name", in.name},
@@ -154,6 +158,15 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
   WriteJsonFile(dir / "hierarchy.json", in.hierarchy);
   WriteJsonFile(dir / "options.json", in.options);
   WriteTextFile(dir / "index.html", RenderTemplate("scene.mustache", data));
+}
+
+void WriteRawFiles(const fs::path& dir,
+                   const std::vector<std::pair<std::string, std::string>>& files) {
+  for (const auto& [name, bytes] : files) {
+    const fs::path file = dir / name;
+    fs::create_directories(file.parent_path());
+    WriteTextFile(file, bytes);
+  }
 }
 
 void WriteIndexPage(const fs::path& out, const IndexInput& in) {

@@ -34,13 +34,18 @@ struct ScenePageInput {
   nlohmann::json hierarchy;                                  // written as hierarchy.json
   nlohmann::json options;                                    // written as options.json
   nlohmann::json option_catalogue;  // OptionCatalogue(): shown on the page with units
-  std::vector<std::pair<std::string, nlohmann::json>> files;  // more JSON files beside it
-  std::vector<ReportTable> tables;                            // the stages' tables
+  std::vector<std::pair<std::string, nlohmann::json>> files;   // more JSON files beside it
+  std::vector<std::pair<std::string, std::string>> raw_files;  // (path, bytes), e.g. trials.csv
+  std::vector<ReportTable> tables;                             // the stages' tables
 };
 
 // Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png,
-// hierarchy.json, options.json and the stages' files (grasps.json). `dir` must exist.
+// hierarchy.json, options.json and the stages' files (grasps.json, trials.json, trials.csv,
+// frames/). `dir` must exist.
 void WriteScenePage(const std::filesystem::path& dir, const ScenePageInput& in);
+// Writes each (relative path, bytes) under `dir`, creating sub-folders.
+void WriteRawFiles(const std::filesystem::path& dir,
+                   const std::vector<std::pair<std::string, std::string>>& files);
 
 struct IndexRow {
   std::string name, category, file, page, thumb;

@@ -5,7 +5,7 @@ namespace ecvgrasp {
 
 const std::vector<PipelineStage>& PipelineStages() {
   static const std::vector<PipelineStage> stages = {InputStage(), EdgeStage(), TextureStage(),
-                                                    GraspStage()};
+                                                    GraspStage(), TrialStage()};
   return stages;
 }
 

@@ -2,6 +2,9 @@
 // The registered pipeline stages, one function per file in app/stages/ (see app/pipeline.h).
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "app/pipeline.h"
 
 namespace ecvgrasp {
@@ -10,5 +13,10 @@ PipelineStage InputStage();    // input.cpp: the left image and ground-truth lay
 PipelineStage EdgeStage();     // edges.cpp: the ECV edge branch
 PipelineStage TextureStage();  // texture.cpp: the ECV texture branch
 PipelineStage GraspStage();    // grasps.cpp: the six EGAs with hand poses
+PipelineStage TrialStage();    // trials.cpp: the grasps' trials in Bullet (report)
+
+// A progress line on stderr for long trial runs ("<what>: trials 12/40, 3.1/s, ETA 9 s"), at
+// most every two seconds and at the end (trials.cpp; `trial` uses it too).
+std::function<void(const TrialProgress&)> TrialProgressLog(const std::string& what);
 
 }  // namespace ecvgrasp

@@ -90,8 +90,8 @@ ReportTable TrialTable(const SceneTrials& t) {
       "touching it and their normal force when closing ended, the object's drift in the palm "
       "over the hold, and simulated time. trials.csv and trials.json hold the same rows; "
       "frames/<grasp id>.frames the recorded body poses.";
-  table.columns = {"grasp",          "type",           "outcome",  "VisGraB",
-                   "q_lift",         "object",         "fingers",  "grip force (N)",
+  table.columns = {"grasp",           "type",          "outcome", "VisGraB",
+                   "q_lift",          "object",        "fingers", "grip force (N)",
                    "hold drift (mm)", "simulated (s)", "detail"};
   table.numeric = {true, false, false, false, true, true, true, true, true, true, false};
   for (size_t g = 0; g < t.grasps.size(); ++g) {
@@ -106,12 +106,12 @@ ReportTable TrialTable(const SceneTrials& t) {
     const TrialResult& r = t.results[k];
     const bool lifted = r.outcome == TrialOutcome::kNoSlip || r.outcome == TrialOutcome::kLowSlip ||
                         r.outcome == TrialOutcome::kHighSlip || r.outcome == TrialOutcome::kDrop;
-    table.rows.push_back(
-        {std::to_string(r.grasp_id), r.type, ToString(r.outcome), VisGraBName(r.outcome, r.detail),
-         fmt::format("{:.3f}", r.q_lift), r.object >= 0 ? std::to_string(r.object) : "-",
-         std::to_string(r.fingers_in_contact), fmt::format("{:.1f}", r.grip_force),
-         lifted ? fmt::format("{:.1f}", r.hold_drift * 1000) : "-",
-         fmt::format("{:.2f}", r.sim_seconds), r.detail});
+    table.rows.push_back({std::to_string(r.grasp_id), r.type, ToString(r.outcome),
+                          VisGraBName(r.outcome, r.detail), fmt::format("{:.3f}", r.q_lift),
+                          r.object >= 0 ? std::to_string(r.object) : "-",
+                          std::to_string(r.fingers_in_contact), fmt::format("{:.1f}", r.grip_force),
+                          lifted ? fmt::format("{:.1f}", r.hold_drift * 1000) : "-",
+                          fmt::format("{:.2f}", r.sim_seconds), r.detail});
     table.row_swatches.push_back(OutcomeColourHex(r.outcome));
   }
   return table;
@@ -143,7 +143,8 @@ PipelineStage TrialStage() {
     // The grasps as grasps.json holds them (poses as quaternions), so that `trial --grasps
     // grasps.json` repeats these trials bit for bit: the physics is chaotic enough that a
     // rotation matrix 1e-16 away changes a grip force in the third digit.
-    const GraspFile file = ParseGraspFile(GraspFileToJson(ToGraspFile(*state.grasps)), "grasps.json");
+    const GraspFile file =
+        ParseGraspFile(GraspFileToJson(ToGraspFile(*state.grasps)), "grasps.json");
     state.trials = RunSceneTrials(*state.scene, file, "grasps.json", options.sim,
                                   options.trials.max_per_scene, runner);
     timer.Done("simulation");
@@ -162,8 +163,7 @@ PipelineStage TrialStage() {
   };
   s.tables = [](const PipelineState& state) {
     if (!state.trials) return std::vector<ReportTable>{};
-    return std::vector<ReportTable>{PerTypeTable(*state.trials),
-                                    TrialTable(*state.trials)};
+    return std::vector<ReportTable>{PerTypeTable(*state.trials), TrialTable(*state.trials)};
   };
   s.counts = [](const PipelineState& state) {
     // The same rows with or without trials, so the index's columns line up.

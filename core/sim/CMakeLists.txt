@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
 ecvgrasp_library(ecv_sim
                  SOURCES bullet_world.cpp collision_geometry.cpp frames.cpp hand_body.cpp
-                         scene_physics.cpp sim_options.cpp trial.cpp trial_grasps.cpp trial_io.cpp
+                         scene_physics.cpp sim_options.cpp scene_trials.cpp trial.cpp trial_grasps.cpp trial_io.cpp
                          trial_runner.cpp
                  DEPS ecv_scene ecv_hand ecv_grasp_file ecv_common PkgConfig::BULLET64 nlohmann_json::nlohmann_json
                       fmt::fmt Threads::Threads)

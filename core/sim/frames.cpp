@@ -94,7 +94,7 @@ const char* TrialPhaseName(TrialPhase p) {
   return "?";
 }
 
-void WriteTrialFrames(const std::filesystem::path& file, const TrialFrames& frames) {
+std::string EncodeTrialFrames(const TrialFrames& frames) {
   std::string out(kMagic, kMagicSize);
   PutU(out, frames.body_names.size(), 4);
   PutU(out, static_cast<std::uint64_t>(frames.joint_count), 4);
@@ -116,6 +116,11 @@ void WriteTrialFrames(const std::filesystem::path& file, const TrialFrames& fram
       for (int k = 0; k < 4; ++k) PutF32(out, p.orientation.coeffs()[k]);  // x y z w
     }
   }
+  return out;
+}
+
+void WriteTrialFrames(const std::filesystem::path& file, const TrialFrames& frames) {
+  const std::string out = EncodeTrialFrames(frames);
   std::ofstream os(file, std::ios::binary);
   os.write(out.data(), static_cast<std::streamsize>(out.size()));
   if (!os) throw WorkError("cannot write " + file.string());

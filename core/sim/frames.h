@@ -62,6 +62,8 @@ struct TrialFrames {
   }
 };
 
+// The file's bytes (what WriteTrialFrames writes).
+std::string EncodeTrialFrames(const TrialFrames& frames);
 // Throws WorkError when the file cannot be written.
 void WriteTrialFrames(const std::filesystem::path& file, const TrialFrames& frames);
 // Throws InputError naming the file on a missing, truncated or foreign file.

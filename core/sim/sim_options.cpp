@@ -51,4 +51,11 @@ void SimOptions::Check() const {
   Range("step_budget_factor", step_budget_factor, 1, false, 1000, "");
 }
 
+void SceneTrialOptions::Check() const {
+  if (max_per_scene < 0 || max_per_scene > 100000) {
+    throw InputError("--set", "trials.max_per_scene",
+                     fmt::format("must be in [0, 100000] trials, got {}", max_per_scene));
+  }
+}
+
 }  // namespace ecvgrasp

@@ -97,4 +97,19 @@ struct SimOptions {
   void Check() const;  // throws InputError("--set", "sim.<field>", ...)
 };
 
+// Which of a scene's own grasps `report` simulates (`--set trials.*`).
+struct SceneTrialOptions {
+  // Trials cost about a second of CPU each; a scene with more grasps than this has them taken
+  // round-robin over its grasp types (SelectTrialGrasps, core/sim/trial_grasps.h).
+  int max_per_scene = 60;
+
+  template <class V>
+  void Visit(V&& v) {
+    v("max_per_scene", max_per_scene,
+      "trials: most grasps simulated per scene, taken round-robin over the types when a scene "
+      "has more (0 = no trials); in [0, 100000]");
+  }
+  void Check() const;  // throws InputError("--set", "trials.<field>", ...)
+};
+
 }  // namespace ecvgrasp

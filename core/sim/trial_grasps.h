@@ -17,4 +17,9 @@ namespace ecvgrasp {
 std::vector<TrialGrasp> TrialGraspsFromFile(const GraspFile& file, const Scene& scene,
                                             const std::string& where);
 
+// The grasps a run limited to `max_trials` simulates, as ascending indices into `grasps`: all
+// of them when they fit; else round-robin over the types (in order of each type's first
+// grasp), each type's grasps in file order, so every type gets its share. Deterministic.
+std::vector<int> SelectTrialGrasps(const std::vector<TrialGrasp>& grasps, int max_trials);
+
 }  // namespace ecvgrasp

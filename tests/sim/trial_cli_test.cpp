@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 // `ecvgrasp trial` end to end on hand-built grasp files: the outcomes the protocol promises,
 // byte-identical results and frames run twice and with 1 and 2 jobs, absurd physics as
-// sim_failure rows with the run going on, and bad input as one line, exit 2, no output.
+// sim_failure rows with the run going on, and bad input as one line, exit 2, no output; and
+// `report` simulating the scene's own grasps, listing each outcome and q_lift on the page.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -123,6 +127,79 @@ TEST(TrialCli, BadInputIsOneLineExitTwoAndNoOutput) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   for (const char* o : {"o1", "o2", "o3", "o4"}) EXPECT_FALSE(fs::exists(dir / o)) << o;
+}
+
+// `report` runs the trials of the grasps its grasp stage kept: trials.csv, trials.json and the
+// frames beside grasps.json are byte for byte what `trial --grasps <that grasps.json> --jobs 1`
+// writes (report uses every core), and the page lists every grasp's outcome and q_lift and,
+// per type, successes of attempts counted from those rows.
+TEST(ReportTrials, TheScenePageListsEveryOwnGraspsTrialAndThePerTypeSuccess) {
+  const fs::path dir = testing::ScratchDir();
+  // The standing saltbox: grasps of three types.
+  const fs::path scene = testing::ScenesDir() / "demo" / "single_standing.json";
+  const auto rep = RunEcvgrasp("report " + Quote(scene) + " --out " + Quote(dir / "report") +
+                               " --set render.spp=1");
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  fs::path page;
+  for (const auto& e : fs::directory_iterator(dir / "report" / "scenes")) page = e.path();
+  ASSERT_FALSE(page.empty());
+  const nlohmann::json grasps = nlohmann::json::parse(Slurp(page / "grasps.json"));
+  const size_t n = grasps.at("grasps").size();
+  ASSERT_GE(n, 3u) << "the standing saltbox should give grasps of several types to simulate";
+  ASSERT_TRUE(fs::exists(page / "trials.json"));
+  const nlohmann::json trials = nlohmann::json::parse(Slurp(page / "trials.json"));
+  ASSERT_EQ(trials.at("trials").size(), n) << "every grasp simulated (fewer than the cap)";
+  EXPECT_NE(rep.err.find(fmt::format("trials {}/{}", n, n)), std::string::npos) << rep.err;
+
+  const auto tr = RunEcvgrasp("trial " + Quote(scene) + " --grasps " + Quote(page / "grasps.json") +
+                              " --out " + Quote(dir / "trial") + " --jobs 1");
+  ASSERT_EQ(tr.exit_code, 0) << tr.err;
+  EXPECT_EQ(Slurp(page / "trials.csv"), Slurp(dir / "trial" / "trials.csv"));
+  const nlohmann::json alone = nlohmann::json::parse(Slurp(dir / "trial" / "trials.json"));
+  EXPECT_EQ(trials.at("trials"), alone.at("trials"));
+  EXPECT_EQ(trials.at("per_type"), alone.at("per_type"));
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(dir / "trial" / "frames")) {
+    EXPECT_TRUE(Slurp(e.path()) == Slurp(page / "frames" / e.path().filename())) << e.path();
+    ++frames;
+  }
+  EXPECT_GT(frames, 0);
+
+  // The page: one row per grasp with its outcome and q_lift, and the per-type counts.
+  const std::string html = Slurp(page / "index.html");
+  const auto list = html.find("id=\"trial-list\"");
+  ASSERT_NE(list, std::string::npos);
+  const std::string table = html.substr(list, html.find("</section>", list) - list);
+  std::map<std::string, std::pair<int, int>> per_type;  // successes, attempts
+  for (const auto& row : trials.at("trials")) {
+    const std::string outcome = row.at("outcome");
+    const std::string q =
+        fmt::format("<td class=\"num\">{:.3f}</td>", row.at("q_lift").get<double>());
+    const std::string id_cell =
+        fmt::format("</span>{}</td><td>{}</td><td>{}</td>", row.at("grasp_id").get<int>(),
+                    row.at("type").get<std::string>(), outcome);
+    const auto at = table.find(id_cell);
+    ASSERT_NE(at, std::string::npos) << id_cell;
+    EXPECT_NE(table.substr(at, table.find("</tr>", at) - at).find(q), std::string::npos) << q;
+    auto& c = per_type[row.at("type")];
+    const bool success = outcome == "no_slip" || outcome == "low_slip";
+    const bool attempt =
+        success || outcome == "high_slip" || outcome == "drop" || outcome == "miss";
+    c.first += success;
+    c.second += attempt;
+  }
+  const auto success = html.find("id=\"trial-success\"");
+  ASSERT_NE(success, std::string::npos);
+  const std::string counts = html.substr(success, html.find("</section>", success) - success);
+  for (const auto& [type, c] : per_type) {
+    const auto at = counts.find("</span>" + type + "</td>");
+    ASSERT_NE(at, std::string::npos) << type;
+    const std::string row = counts.substr(at, counts.find("</tr>", at) - at);
+    EXPECT_NE(row.find(fmt::format(">{} / {}<", c.first, c.second)), std::string::npos)
+        << type << ": " << row;
+  }
+  EXPECT_NE(html.find("href=\"trials.csv\""), std::string::npos);
+  EXPECT_NE(html.find("href=\"trials.json\""), std::string::npos);
 }
 
 }  // namespace
