@@ -13,11 +13,11 @@ add_custom_command(
   DEPENDS ${REPORT_ASSET_PATHS} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding report templates")
 
-ecvgrasp_library(ecv_app SOURCES commands.cpp pipeline.cpp report_writer.cpp stages/stages.cpp
+ecvgrasp_library(ecv_app SOURCES bench_command.cpp bench_report.cpp commands.cpp pipeline.cpp report_writer.cpp stages/stages.cpp
                          stages/input.cpp stages/edges.cpp stages/texture.cpp stages/grasps.cpp stages/trials.cpp
                          ${EMBEDDED_CPP}
                  DEPS ecv_scene ecv_render_embree ecv_stereo ecv_edges ecv_texture ecv_overlay_gt
-                      ecv_overlay_edges ecv_overlay_texture ecv_overlay_grasp ecv_grasp ecv_io ecv_sim
+                      ecv_overlay_edges ecv_overlay_texture ecv_overlay_grasp ecv_grasp ecv_evaluation ecv_io ecv_sim
                       spdlog::spdlog fmt::fmt)
 target_include_directories(ecv_app SYSTEM PRIVATE ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(ecv_app PRIVATE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

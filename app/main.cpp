@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/bench_command.h"
 #include "app/commands.h"
 #include "app/version.h"
 #include "core/common/errors.h"
@@ -137,6 +138,33 @@ int main(int argc, char** argv) {
   options->add_flag("--json", options_json, "Print JSON instead of a table");
   options->add_option("--set", common.set, "Override a stage option, stage.option=value");
 
+  ecvgrasp::BenchArgs bench_args;
+  std::string shard = "1/1";
+  std::vector<fs::path> runs;
+  CLI::App* bench = app.add_subcommand(
+      "bench",
+      "The benchmark (DESIGN 9): render, analyze and simulate every generated grasp of every\n"
+      "scene in SUITE (a folder of scene files); resumable (run the same command again);\n"
+      "writes summary.json, success_vs_n.csv, per_object.csv, timings.json, scenes/*/");
+  bench->add_option("SUITE", bench_args.suite, "Folder of scene files, e.g. scenes/bench")
+      ->required();
+  bench->add_option("--out", bench_args.out, "Run folder (created, or resumed)")->required();
+  bench->add_option("--shard", shard, "i/n: this run takes scenes i, i+n, ... (1-based)");
+  bench->add_option("--jobs", bench_args.jobs, "Trial threads (0: every core)");
+  bench->add_option("--hierarchy", bench_args.hierarchy,
+                    "Keep hierarchy.json per scene: off (default), compact (no 2D primitives) "
+                    "or full");
+  bench->add_flag("--frames", bench_args.frames, "Keep every trial's recorded frames");
+  bench->add_option("--draws", bench_args.draws, "Random draws per scene (default 20)");
+  bench->add_option("--max-scenes", bench_args.max_scenes,
+                    "Only the first scenes of the suite (0: all)");
+  AddCommon(bench, common);
+
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Join finished bench shards: their scene results and one summary.json");
+  merge->add_option("DIR", runs, "Bench run folders (every shard of one run)")->required();
+  merge->add_option("--out", out, "Output folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -166,6 +194,11 @@ int main(int argc, char** argv) {
       std::cout << ecvgrasp::RunOptions(options_stage, options_json, common);
     } else if (trial->parsed()) {
       ecvgrasp::RunTrialCommand(scene, grasps, out, jobs, common);
+    } else if (bench->parsed()) {
+      ecvgrasp::ParseShard(shard, bench_args);
+      ecvgrasp::RunBench(bench_args, common);
+    } else if (merge->parsed()) {
+      ecvgrasp::RunMerge(runs, out);
     } else if (demo->parsed()) {
       const fs::path index = ecvgrasp::RunDemo(out, common);
       std::cout << index.string() << "\n";

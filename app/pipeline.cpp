@@ -58,7 +58,8 @@ nlohmann::json OptionCatalogue(const PipelineOptions& options) {
 }
 
 AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
-                            bool draw_layers, const Scene* scene) {
+                            bool draw_layers, const Scene* scene,
+                            const std::function<void(const PipelineState&)>& inspect) {
   AnalysisResult result;
   PipelineState state(frame);
   state.scene = scene;
@@ -93,6 +94,7 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     }
   }
   for (auto& row : timing_rows) result.summary.push_back(std::move(row));
+  if (inspect) inspect(state);
   return result;
 }
 

@@ -10,6 +10,7 @@
 // tables on its scene page (`tables`).
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -114,7 +115,9 @@ struct AnalysisResult {
 
 // Runs every stage on the frame. Layers are drawn only when `draw_layers`. `scene`: the
 // frame's scene when stages may use its true geometry (report: the grasp trials), else null.
+// `inspect`, when set, sees the final state before it goes (the benchmark's grasp counts).
 AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
-                            bool draw_layers, const Scene* scene = nullptr);
+                            bool draw_layers, const Scene* scene = nullptr,
+                            const std::function<void(const PipelineState&)>& inspect = {});
 
 }  // namespace ecvgrasp

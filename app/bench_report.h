@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// The benchmark's suite page (issue 10): success versus N per type and combined for every
+// category (like the paper's Figs. 6 and 7), combined success per object at N = 1 (Fig. 8),
+// grasp counts and exclusions, ranking, and the paper's findings each marked reproduced or
+// not with our numbers. One self-contained HTML file with inline SVG (works from file://).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace ecvgrasp {
+
+// From summary.json's content; deterministic (same summary, same bytes).
+std::string BenchReportHtml(const nlohmann::json& summary);
+
+// One finding of the paper checked against a summary.
+struct Finding {
+  std::string claim;  // the paper's words, shortened
+  bool reproduced = false;
+  std::string evidence;  // our numbers
+};
+std::vector<Finding> CheckFindings(const nlohmann::json& summary);
+
+}  // namespace ecvgrasp
