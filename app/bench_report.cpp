@@ -138,7 +138,7 @@ std::vector<Finding> CheckFindings(const nlohmann::json& summary) {
   const bool have = c.contains("all");
   {
     const double e = mean(edges, "all"), s = mean(surfaces, "all");
-    f.push_back({"Surface grasps beat edge grasps overall", have && s > e,
+    f.push_back({"Surface grasps beat edge grasps overall", have, have && s > e,
                  fmt::format("all scenes, N = 1: surface types {} vs edge types {} (means)", Num(s),
                              Num(e))});
   }
@@ -147,7 +147,7 @@ std::vector<Finding> CheckFindings(const nlohmann::json& summary) {
     double bv = -1;
     for (const auto& t : six)
       if (n1("single/standing", t) > bv) bv = n1("single/standing", t), best = t;
-    f.push_back({"s3EGA1 is the best type on standing objects",
+    f.push_back({"s3EGA1 is the best type on standing objects", c.contains("single/standing"),
                  c.contains("single/standing") && best == "s3EGA1",
                  fmt::format("single/standing, N = 1: best {} ({}), s3EGA1 {}", best, Num(bv),
                              Num(n1("single/standing", "s3EGA1")))});
@@ -157,7 +157,7 @@ std::vector<Finding> CheckFindings(const nlohmann::json& summary) {
     double wv = 2;
     for (const auto& t : six)
       if (n1("all", t) < wv) wv = n1("all", t), worst = t;
-    f.push_back({"e2EGA2 is the worst type", have && worst == "e2EGA2",
+    f.push_back({"e2EGA2 is the worst type", have, have && worst == "e2EGA2",
                  fmt::format("all scenes, N = 1: worst {} ({}), e2EGA2 {}", worst, Num(wv),
                              Num(n1("all", "e2EGA2")))});
   }
@@ -170,20 +170,20 @@ std::vector<Finding> CheckFindings(const nlohmann::json& summary) {
         if (have && At(c, "all", "combined", n) <= At(c, "all", t, n) && At(c, "all", t, n) < 1)
           ok = false;
     }
-    f.push_back({"Combining the types beats every single type", ok,
+    f.push_back({"Combining the types beats every single type", have, ok,
                  fmt::format("all scenes, N = 1: combined {} vs best single type {}",
                              Num(n1("all", "combined")), Num(best))});
   }
   {
     const double st = n1("single/standing", "combined"), ly = n1("single/lying", "combined");
-    f.push_back({"Lying objects are harder than standing ones",
-                 c.contains("single/standing") && c.contains("single/lying") && ly < st,
+    const bool both = c.contains("single/standing") && c.contains("single/lying");
+    f.push_back({"Lying objects are harder than standing ones", both, both && ly < st,
                  fmt::format("combined, N = 1: standing {}, lying {}", Num(st), Num(ly))});
   }
   {
     const double ap = n1("double/apart", "combined"), to = n1("double/touching", "combined");
-    f.push_back({"Touching pairs are harder than pairs apart",
-                 c.contains("double/apart") && c.contains("double/touching") && to < ap,
+    const bool both = c.contains("double/apart") && c.contains("double/touching");
+    f.push_back({"Touching pairs are harder than pairs apart", both, both && to < ap,
                  fmt::format("combined, N = 1: apart {}, touching {}", Num(ap), Num(to))});
   }
   {
@@ -196,7 +196,7 @@ std::vector<Finding> CheckFindings(const nlohmann::json& summary) {
     };
     const double e2 = fam(edges), s2 = fam({"s2EGA1", "s2EGA3"}), s3 = fam({"s3EGA1"});
     const auto in = [](double v) { return v >= 20 && v <= 40; };
-    f.push_back({"20-40 grasps per scene per family (e2, s2, s3 EGAs)",
+    f.push_back({"20-40 grasps per scene per family (e2, s2, s3 EGAs)", have,
                  have && in(e2) && in(s2) && in(s3),
                  fmt::format("generated per scene: e2 {:.1f}, s2 {:.1f}, s3 {:.1f}", e2, s2, s3)});
   }
@@ -219,9 +219,15 @@ std::string BenchReportHtml(const nlohmann::json& summary) {
       scenes.value("all", 0), summary.at("options").at("draws").get<int>());
   h += "<h2>Findings of the paper</h2>\n<table><tr><th>claim</th><th>reproduced</th><th>our "
        "numbers</th></tr>\n";
-  for (const Finding& f : CheckFindings(summary))
+  for (const Finding& f : CheckFindings(summary)) {
+    const char* verdict = !f.testable ? "not tested" : f.reproduced ? "yes" : "no";
     h += fmt::format("<tr><td>{}</td><td class=\"{}\">{}</td><td>{}</td></tr>\n", Esc(f.claim),
-                     f.reproduced ? "yes" : "no", f.reproduced ? "yes" : "no", Esc(f.evidence));
+                     !f.testable    ? "na"
+                     : f.reproduced ? "yes"
+                                    : "no",
+                     verdict,
+                     f.testable ? Esc(f.evidence) : "the suite has no scenes of this category");
+  }
   h += "</table>\n<h2>Success versus N (Figs. 6, 7)</h2>\n<div class=\"plots\">\n";
   for (const auto& [cat, _] : summary.at("success_vs_n").items())
     h += fmt::format("<figure>{}<figcaption>{} ({} scenes)</figcaption></figure>\n",

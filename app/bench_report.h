@@ -16,9 +16,10 @@ std::string BenchReportHtml(const nlohmann::json& summary);
 
 // One finding of the paper checked against a summary.
 struct Finding {
-  std::string claim;  // the paper's words, shortened
-  bool reproduced = false;
-  std::string evidence;  // our numbers
+  std::string claim;        // the paper's words, shortened
+  bool testable = false;    // the summary holds the categories the claim is about
+  bool reproduced = false;  // testable and our numbers agree
+  std::string evidence;     // our numbers
 };
 std::vector<Finding> CheckFindings(const nlohmann::json& summary);
 

@@ -5,3 +5,4 @@ ecvgrasp_test(cli_user_test SOURCES cli_user_test.cpp DEPS ecv_scene ecv_texture
 add_dependencies(cli_user_test ecvgrasp)
 ecvgrasp_test(bench_cli_test SOURCES bench_cli_test.cpp DEPS nlohmann_json::nlohmann_json)
 add_dependencies(bench_cli_test ecvgrasp)
+ecvgrasp_test(bench_report_test SOURCES bench_report_test.cpp DEPS ecv_app)

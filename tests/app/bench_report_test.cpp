@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// The suite page from a hand-made summary: the paper's findings judged from our numbers (and
+// "not tested" for a category the suite lacks), user strings escaped, one plot per category,
+// same summary same bytes.
+#include "app/bench_report.h"
+
+#include <gtest/gtest.h>
+
+#include "core/evaluation/statistics.h"
+
+namespace ecvgrasp {
+namespace {
+
+nlohmann::json HandMadeSummary() {
+  // Standing: one object whose only attempt, an s3EGA1, succeeds. Lying: every attempt fails.
+  SceneOutcomes st{
+      "st", "single/standing", "<b>&box", {{0, "s3EGA1", TrialOutcome::kNoSlip, 1}}, {}};
+  SceneOutcomes ly{"ly",
+                   "single/lying",
+                   "tub",
+                   {{0, "e2EGA2", TrialOutcome::kDrop, 1}, {1, "s2EGA1", TrialOutcome::kMiss, 1}},
+                   {}};
+  EvaluationOptions o;
+  o.draws = 0;
+  return SummaryToJson(Evaluate({st, ly}, o));
+}
+
+TEST(BenchReport, FindingsFollowTheNumbers) {
+  const std::vector<Finding> f = CheckFindings(HandMadeSummary());
+  ASSERT_EQ(f.size(), 7u);
+  // Surface types: s3EGA1 0.5 over all scenes; edge types 0.
+  EXPECT_TRUE(f[0].testable && f[0].reproduced) << f[0].evidence;
+  EXPECT_TRUE(f[1].testable && f[1].reproduced) << f[1].evidence;  // s3EGA1 best standing
+  // Every edge type ties at 0: the first of them (e2EGA1) is "worst", not e2EGA2.
+  EXPECT_TRUE(f[2].testable && !f[2].reproduced) << f[2].evidence;
+  EXPECT_TRUE(f[4].testable && f[4].reproduced) << f[4].evidence;   // lying 0 < standing 1
+  EXPECT_FALSE(f[5].testable);                                      // no pairs in the suite
+  EXPECT_TRUE(f[6].testable && !f[6].reproduced) << f[6].evidence;  // 0-1 grasps per scene
+}
+
+TEST(BenchReport, PageEscapesNamesHasAPlotPerCategoryAndIsDeterministic) {
+  const nlohmann::json s = HandMadeSummary();
+  const std::string page = BenchReportHtml(s);
+  EXPECT_EQ(page.find("<b>&box"), std::string::npos);
+  EXPECT_NE(page.find("&lt;b&gt;&amp;box"), std::string::npos);
+  EXPECT_NE(page.find("not tested"), std::string::npos);
+  EXPECT_NE(page.find("aria-label=\"success versus N, single/lying\""), std::string::npos);
+  EXPECT_NE(page.find("aria-label=\"success versus N, all\""), std::string::npos);
+  // Offline: nothing fetched (the only URL is the SVG namespace).
+  EXPECT_EQ(page.find("https://"), std::string::npos);
+  EXPECT_EQ(page.find("src="), std::string::npos);
+  EXPECT_EQ(page, BenchReportHtml(s));
+}
+
+}  // namespace
+}  // namespace ecvgrasp
