@@ -440,6 +440,7 @@ void RunBench(const BenchArgs& args, const CommonArgs& common) {
   nlohmann::json scene_times = nlohmann::json::object();
   const auto t0 = Clock::now();
   long trials_run = 0;
+  std::map<std::string, double> stage_totals;  // s, summed over this session's scenes
   std::vector<std::string> dirs;
   for (const fs::path& f : mine) {
     const std::string name = SceneDirName(f);
@@ -452,7 +453,12 @@ void RunBench(const BenchArgs& args, const CommonArgs& common) {
     const SceneTimes t = RunScene(f, dir, options, args, common, progress);
     trials_run += t.trials;
     nlohmann::json stages = nlohmann::json::object();
-    for (const auto& [k, v] : t.stage_ms) stages[k] = v;
+    for (const auto& [k, v] : t.stage_ms) {
+      stages[k] = v;
+      stage_totals[k] += v / 1000.0;
+    }
+    stage_totals["render"] += t.render_s;
+    stage_totals["trials"] += t.trials_s;
     scene_times[name] = {{"render_seconds", t.render_s},
                          {"analyze_seconds", t.analyze_s},
                          {"trials_seconds", t.trials_s},
@@ -467,6 +473,7 @@ void RunBench(const BenchArgs& args, const CommonArgs& common) {
                       {{"wall_seconds", wall},
                        {"trials", trials_run},
                        {"trials_per_second", wall > 0 ? trials_run / wall : 0.0},
+                       {"stage_seconds_total", stage_totals},
                        {"scenes", scene_times}});
   spdlog::info("bench: {} scenes done, {} trials run in {:.0f} s; wrote {}", mine.size(),
                trials_run, wall, (args.out / "summary.json").string());
