@@ -37,7 +37,9 @@ uintmax_t FolderBytes(const fs::path& dir) {
 // object models they use copied beside them (the scene root).
 class BenchCli : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
+  // Per test (not per suite): each test gets its own scratch folder, so tests run in parallel.
+  void SetUp() override {
+    delete root_;
     root_ = new fs::path(testing::ScratchDir());
     fs::create_directories(*root_ / "objects");
     fs::create_directories(*root_ / "suite");
@@ -58,7 +60,10 @@ class BenchCli : public ::testing::Test {
     const auto r = RunEcvgrasp("bench " + Quote(Suite()) + " --out " + Quote(Run("single")));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  static void TearDownTestSuite() { delete root_; }
+  void TearDown() override {
+    delete root_;
+    root_ = nullptr;
+  }
   static fs::path Suite() { return *root_ / "suite"; }
   static fs::path Run(const std::string& name) { return *root_ / "runs" / name; }
   static std::vector<std::string> SceneNames() {
