@@ -24,6 +24,7 @@
 #include "core/io/output_dir.h"
 #include "core/scene/scene_loader.h"
 #include "core/sim/frames.h"
+#include "core/sim/trial_grasps.h"
 #include "core/sim/trial_io.h"
 #include "core/sim/trial_runner.h"
 #include "render/embree/stereo_renderer.h"
@@ -134,22 +135,6 @@ double RankScore(const nlohmann::json& quality) {
     return quality.contains(k) && quality[k].is_number() ? quality[k].get<double>() : 0.0;
   };
   return get("confidence") * get("normal_agreement") * std::min(1.0, get("feature_size") / 0.05);
-}
-
-std::vector<TrialGrasp> TrialGraspsOf(const GraspFile& file) {
-  std::vector<TrialGrasp> out;
-  for (const GraspRecord& g : file.grasps) {
-    TrialGrasp t;
-    t.id = g.id;
-    t.type = g.type;
-    t.fingers = g.fingers;
-    t.world_from_hand = g.frame_from_hand;  // the bench's scenes always give a world frame
-    t.preshape = g.preshape;
-    for (const GraspRecordContact& c : g.contacts) t.contacts.push_back({c.point, c.normal});
-    t.reachable = g.reachable();
-    out.push_back(std::move(t));
-  }
-  return out;
 }
 
 // For the kill -9 test: with ECVGRASP_TEST_KILL_AFTER_TRIALS=K the run kills itself with
@@ -287,7 +272,8 @@ SceneTimes RunScene(const fs::path& scene_file, const fs::path& dir, const Pipel
     AnalyseScene(scene, dir, options, args, scene_file, times);
   const nlohmann::json analysis = ReadJsonFile(dir / "analysis.json");
   const GraspFile file = ReadGraspFile(dir / "grasps.json");
-  const std::vector<TrialGrasp> grasps = TrialGraspsOf(file);
+  const std::vector<TrialGrasp> grasps =
+      TrialGraspsFromFile(file, scene, (dir / "grasps.json").string());
 
   const fs::path lines_file = dir / "trials.jsonl";
   std::map<int, TrialResult> done = ReadTrialLines(lines_file);
@@ -300,7 +286,7 @@ SceneTimes RunScene(const fs::path& scene_file, const fs::path& dir, const Pipel
     }
   }
   if (!todo.empty()) {
-    SimOptions sim;
+    const SimOptions& sim = options.sim;
     SceneLoadOptions physics_load;  // textures play no part in physics
     physics_load.texels_per_metre = 20;
     const SimSceneModel model = MakeSimSceneModel(LoadScene(scene_file, physics_load), sim);
