@@ -49,7 +49,8 @@ const Prepared& Demo(const std::string& name) {
         std::filesystem::path(ECVGRASP_SOURCE_DIR) / "scenes" / "demo" / (name + ".json");
     p->frame = RenderStereo(LoadScene(file), RenderOptions{});
     p->edges = RunEdgeBranch(p->frame, EdgeBranchOptions{});
-    p->texture = RunTextureBranch(p->frame, TextureBranchOptions{});
+    p->texture = RunTextureBranch(p->frame, TextureBranchOptions{},
+                                  {&p->edges.segments, &p->edges.contours});
   }
   return *p;
 }

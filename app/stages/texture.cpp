@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The ECV texture branch: disparity -> texlets -> surflings -> surfaces -> table flags.
+// The ECV texture branch: disparity -> texlets -> seams (along the edge branch's contours, so
+// it runs after the edge stage) -> surflings -> surfaces -> table flags.
 #include "app/stages/stages.h"
 #include "render/overlay/texture_layers.h"
 
@@ -10,7 +11,9 @@ PipelineStage TextureStage() {
   s.name = "texture";
   s.run = [](const PipelineOptions& options, PipelineState& state,
              std::vector<std::pair<std::string, double>>& timings_ms) {
-    state.texture = RunTextureBranch(state.frame, options.texture);
+    EdgeFeatures edges;
+    if (state.edges) edges = {&state.edges->segments, &state.edges->contours};
+    state.texture = RunTextureBranch(state.frame, options.texture, edges);
     timings_ms = state.texture->timings_ms;
   };
   s.to_json = [](const PipelineState& state, nlohmann::json& hierarchy) {
@@ -26,6 +29,7 @@ PipelineStage TextureStage() {
     return std::vector<StageCount>{
         {"texlets", static_cast<long>(t.texlets.size()), "texlets"},
         {"surflings", static_cast<long>(t.surflings.size()), "surflings"},
+        {"seams between touching objects", static_cast<long>(t.seams.size())},
         {"surfaces", static_cast<long>(t.surfaces.size()), "surfaces"},
         {"boundary surflings", boundary}};
   };

@@ -23,8 +23,8 @@ nlohmann::json IdList(const Ids& ids) {
 
 }  // namespace
 
-TextureBranchResult RunTextureBranch(const StereoFrame& frame,
-                                     const TextureBranchOptions& options) {
+TextureBranchResult RunTextureBranch(const StereoFrame& frame, const TextureBranchOptions& options,
+                                     const EdgeFeatures& edges) {
   options.Check();
   TextureBranchResult r;
   StageTimer timer(r.timings_ms);
@@ -34,6 +34,12 @@ TextureBranchResult RunTextureBranch(const StereoFrame& frame,
   r.grid = HexGrid::For(frame.left.cols, frame.left.rows, options.texlets);
   r.texlets = ExtractTexlets(frame.left, r.disparity, frame.rig, options.texlets);
   timer.Done("texlets");
+  if (edges.contours && edges.segments) {
+    r.seams =
+        FindSeams(*edges.contours, *edges.segments, r.texlets, r.grid, frame.rig, options.seams);
+    r.cut_links = CutLinksAcrossSeams(r.seams, r.texlets);
+  }
+  timer.Done("seams");
   r.surflings = BuildSurflings(r.texlets, r.grid, frame.rig, options.surflings);
   timer.Done("surflings");
   r.surfaces = BuildSurfaces(r.texlets, r.surflings, r.grid, frame.rig, options.surfaces);
@@ -59,6 +65,15 @@ nlohmann::json TextureHierarchyToJson(const TextureBranchResult& r) {
                        {"neighbours", IdList(t.neighbours)},
                        {"surfling", t.surfling.value},
                        {"on_table", t.on_table}});
+  }
+  nlohmann::json seams = nlohmann::json::array();
+  for (const Seam& s : r.seams) {
+    seams.push_back({{"contour", s.contour.value},
+                     {"a", Arr(s.a)},
+                     {"b", Arr(s.b)},
+                     {"step", s.step},
+                     {"side_delta_e", s.side_delta_e},
+                     {"side_texlets", {s.side_texlets[0], s.side_texlets[1]}}});
   }
   nlohmann::json surflings = nlohmann::json::array();
   for (const Surfling& s : r.surflings) {
@@ -107,6 +122,7 @@ nlohmann::json TextureHierarchyToJson(const TextureBranchResult& r) {
                           {"plane", Arr(r.table.plane_in_cam)},
                           {"inliers", r.table.inliers}};
   return {{"texlets", std::move(texlets)},
+          {"seams", std::move(seams)},
           {"surflings", std::move(surflings)},
           {"surfaces", std::move(surfaces)},
           {"table", std::move(table)}};

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The ECV texture branch end to end: dense disparity -> texlets (hex grid) -> 3D texlets with
-// links -> surflings -> surfaces with boundary surflings -> table plane flags.
+// links, cut along seams (found on the edge branch's contours) -> surflings -> surfaces with
+// boundary surflings -> table plane flags.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,8 +11,11 @@
 #include <vector>
 
 #include "core/common/options.h"
+#include "core/edges/contours.h"
+#include "core/edges/matching.h"
 #include "core/io/stereo_frame.h"
 #include "core/stereo/disparity.h"
+#include "core/texture/seams.h"
 #include "core/texture/surface.h"
 #include "core/texture/surfling.h"
 #include "core/texture/table.h"
@@ -22,6 +26,7 @@ namespace ecvgrasp {
 struct TextureBranchOptions {
   DisparityOptions disparity;
   TexletOptions texlets;
+  SeamOptions seams;
   SurflingOptions surflings;
   SurfaceOptions surfaces;
   TableOptions table;
@@ -30,6 +35,7 @@ struct TextureBranchOptions {
   void VisitStages(V&& v) {
     v("disparity", disparity);
     v("texlets", texlets);
+    v("seams", seams);
     v("surflings", surflings);
     v("surfaces", surfaces);
     v("table", table);
@@ -43,18 +49,29 @@ struct TextureBranchResult {
   DisparitySearchRange disparity_range;  // the range SGBM searched
   HexGrid grid;                          // the texlets' hexagonal grid (for drawing)
   std::vector<Texlet> texlets;           // 3D texlets; ids index this vector
+  std::vector<Seam> seams;               // along which texlet links were cut
+  int cut_links = 0;                     // texlet 3D links removed along the seams
   std::vector<Surfling> surflings;
   std::vector<Surface> surfaces;
   TablePlane table;
   std::vector<std::pair<std::string, double>> timings_ms;  // wall-clock ms per step
 };
 
+// What the texture branch takes from the edge branch: its 3D line segments and the contours
+// over them (left camera frame), along which seams between touching objects are found
+// (core/texture/seams.h). Without them there are no seams.
+struct EdgeFeatures {
+  const std::vector<LineSegment3D>* segments = nullptr;
+  const std::vector<Contour>* contours = nullptr;
+};
+
 // Runs the branch on a rectified pair. Throws InputError for options or a working volume
 // impossible for the calibration. A pair without texture gives an empty hierarchy.
-TextureBranchResult RunTextureBranch(const StereoFrame& frame, const TextureBranchOptions& options);
+TextureBranchResult RunTextureBranch(const StereoFrame& frame, const TextureBranchOptions& options,
+                                     const EdgeFeatures& edges = {});
 
-// hierarchy.json's texture keys: "texlets", "surflings", "surfaces", "table" (left camera
-// frame, metres; colours linear RGB; ids index the lists).
+// hierarchy.json's texture keys: "texlets", "seams", "surflings", "surfaces", "table" (left
+// camera frame, metres; colours linear RGB; ids index the lists; seam ends in left-image px).
 nlohmann::json TextureHierarchyToJson(const TextureBranchResult& result);
 
 }  // namespace ecvgrasp

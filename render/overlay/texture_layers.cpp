@@ -191,11 +191,18 @@ ReportLayer SurfaceLayer(const StereoFrame& frame, const TextureBranchResult& r)
       "One colour per surface (grey hatch: the table). Surflings join a surface by position and "
       "orientation only: surfaces.max_normal_angle_deg, max_plane_distance_spacings, "
       "max_step_spacings; table: "
-      "table.on_table_tolerance, use_calibration.";
+      "table.on_table_tolerance, use_calibration. White lines: seams between touching objects, "
+      "found on the edge branch's contours, across which no surface grows (seams.*).";
   layer.image = SurfacePaint(frame, r, 0.85);
+  // Seams: where texlet links were cut between touching objects.
+  for (const Seam& s : r.seams) {
+    cv::line(layer.image, cv::Point2d(s.a.x(), s.a.y()), cv::Point2d(s.b.x(), s.b.y()),
+             cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+  }
   layer.counts = {{"surfaces", static_cast<long>(r.surfaces.size())},
                   {"table surfaces", table},
-                  {"other surfaces on the table plane", on_table}};
+                  {"other surfaces on the table plane", on_table},
+                  {"seams", static_cast<long>(r.seams.size())}};
   return layer;
 }
 

@@ -41,7 +41,8 @@ class GraspDemo : public ::testing::Test {
       run->scene = LoadScene(testing::ScenesDir() / "demo" / (std::string(name) + ".json"));
       run->frame = RenderStereo(run->scene, RenderOptions{});
       run->edges = RunEdgeBranch(run->frame, EdgeBranchOptions{});
-      run->texture = RunTextureBranch(run->frame, TextureBranchOptions{});
+      run->texture = RunTextureBranch(run->frame, TextureBranchOptions{},
+                                      {&run->edges.segments, &run->edges.contours});
       GraspInput in;
       in.segments = &run->edges.segments;
       in.contours = &run->edges.contours;

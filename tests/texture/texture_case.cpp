@@ -20,7 +20,9 @@ const TextureCase& GetTextureCase(const std::string& name) {
                  ? LoadScene(ScenesDir() / "demo" / (name.substr(demo.size()) + ".json"))
                  : MakeTextureScene(name, kTestWidth, kTestHeight);
   c->frame = RenderTextureScene(c->scene);
-  c->result = RunTextureBranch(c->frame, TextureBranchOptions{});
+  c->edges = RunEdgeBranch(c->frame, EdgeBranchOptions{});
+  c->result =
+      RunTextureBranch(c->frame, TextureBranchOptions{}, {&c->edges.segments, &c->edges.contours});
   c->faces = LabelPlanarFaces(c->frame.gt);
   for (const Texlet& t : c->result.texlets) {
     const int u = static_cast<int>(std::lround(t.pixel.x()));

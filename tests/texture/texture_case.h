@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/edges/edge_branch.h"
 #include "core/texture/texture_branch.h"
 #include "tests/texture/texture_scenes.h"
 
@@ -16,6 +17,7 @@ constexpr int kTestHeight = 960;
 struct TextureCase {
   Scene scene;
   StereoFrame frame;
+  EdgeBranchResult edges;  // the edge branch, whose contours the texture branch takes (seams)
   TextureBranchResult result;
   FaceLabels faces;
   // Per texlet: GT face label (0 = none) and GT id at its pixel.
@@ -23,7 +25,8 @@ struct TextureCase {
   std::vector<int> texlet_gt_id;
 };
 
-// Rendered and analysed on first use with default options; cached. Names are those of
+// Rendered and analysed on first use with default options, as the pipeline runs it (the edge
+// branch first, its contours passed to the texture branch); cached. Names are those of
 // MakeTextureScene, or "demo/<scene>" for a scene of scenes/demo loaded with LoadScene.
 const TextureCase& GetTextureCase(const std::string& name);
 

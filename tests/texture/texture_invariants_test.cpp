@@ -92,7 +92,8 @@ TEST(TextureInvariants, SurflingSizesFollowTheOptions) {
 
 TEST(TextureInvariants, SameInputTwiceGivesIdenticalJson) {
   const TextureCase& c = GetTextureCase("touching");
-  const TextureBranchResult again = RunTextureBranch(c.frame, TextureBranchOptions{});
+  const TextureBranchResult again =
+      RunTextureBranch(c.frame, TextureBranchOptions{}, {&c.edges.segments, &c.edges.contours});
   const nlohmann::json a = TextureHierarchyToJson(c.result);
   const nlohmann::json b = TextureHierarchyToJson(again);
   EXPECT_EQ(a.dump(), b.dump());
