@@ -33,6 +33,14 @@ PipelineStage TextureStage() {
         {"surfaces", static_cast<long>(t.surfaces.size()), "surfaces"},
         {"boundary surflings", boundary}};
   };
+  s.files = [](const PipelineState& state) {
+    std::vector<std::pair<std::string, nlohmann::json>> files;
+    const TextureBranchResult& t = *state.texture;
+    if (t.links.recorded) {
+      files.emplace_back("links.json", LinkDecisionsToJson(t.links));
+    }
+    return files;
+  };
   return s;
 }
 

@@ -68,21 +68,32 @@ std::vector<std::pair<SurflingId, SurflingId>> NeighbouringSurflings(
   return pairs;
 }
 
-namespace {
-
-bool Compatible(const Surfling& a, const Surfling& b, const HexGrid& grid, const StereoRig& rig,
-                const SurfaceOptions& o) {
-  if (a.normal.dot(b.normal) < std::cos(o.max_normal_angle_deg * kDegToRad)) return false;
-  const double tol_a = o.max_plane_distance_spacings * GridSpacingAt(grid, rig, a.centre.z());
-  const double tol_b = o.max_plane_distance_spacings * GridSpacingAt(grid, rig, b.centre.z());
-  if (std::abs(a.normal.dot(b.centre - a.centre)) > tol_a ||
-      std::abs(b.normal.dot(a.centre - b.centre)) > tol_b) {
-    return false;
-  }
+SurflingLinkTest TestSurflingLink(const Surfling& a, const Surfling& b, const HexGrid& grid,
+                                  const StereoRig& rig, const SurfaceOptions& o,
+                                  SurflingLinkMeasure* measure) {
+  const double dot = a.normal.dot(b.normal);
+  const double spacing_a = GridSpacingAt(grid, rig, a.centre.z());
+  const double spacing_b = GridSpacingAt(grid, rig, b.centre.z());
+  const double dist_a = std::abs(a.normal.dot(b.centre - a.centre));
+  const double dist_b = std::abs(b.normal.dot(a.centre - b.centre));
   const Eigen::Vector3d mid = 0.5 * (a.centre + b.centre);
+  const double spacing_mid = GridSpacingAt(grid, rig, mid.z());
   const double step = std::abs(a.normal.dot(mid - a.centre) - b.normal.dot(mid - b.centre));
-  return step <= o.max_step_spacings * GridSpacingAt(grid, rig, mid.z());
+  if (measure) {
+    measure->angle_deg = std::acos(std::clamp(dot, -1.0, 1.0)) * kRadToDeg;
+    measure->plane_distance_spacings = std::max(dist_a / spacing_a, dist_b / spacing_b);
+    measure->step_spacings = step / spacing_mid;
+  }
+  if (dot < std::cos(o.max_normal_angle_deg * kDegToRad)) return SurflingLinkTest::kNormalAngle;
+  if (dist_a > o.max_plane_distance_spacings * spacing_a ||
+      dist_b > o.max_plane_distance_spacings * spacing_b) {
+    return SurflingLinkTest::kPlaneDistance;
+  }
+  if (step > o.max_step_spacings * spacing_mid) return SurflingLinkTest::kStep;
+  return SurflingLinkTest::kPass;
 }
+
+namespace {
 
 // Outward boundary direction of surfling s (in its plane) from the grid cells next to its
 // texlets that are not part of its surface; false when s has none. A neighbour counts as part
@@ -159,7 +170,8 @@ std::vector<Surface> BuildSurfaces(const std::vector<Texlet>& texlets,
   const auto pairs = NeighbouringSurflings(texlets);
   internal::UnionFind uf(static_cast<int>(surflings.size()));
   for (const auto& [a, b] : pairs) {
-    if (Compatible(surflings[a.value], surflings[b.value], grid, rig, options)) {
+    if (TestSurflingLink(surflings[a.value], surflings[b.value], grid, rig, options) ==
+        SurflingLinkTest::kPass) {
       uf.Union(a.value, b.value);
     }
   }

@@ -63,6 +63,20 @@ std::ostream& operator<<(std::ostream& os, const Surface& s);
 std::vector<std::pair<SurflingId, SurflingId>> NeighbouringSurflings(
     const std::vector<Texlet>& texlets);
 
+// What a link between two neighbouring surflings is decided on, in the options' units.
+struct SurflingLinkMeasure {
+  double angle_deg = 0;  // between the normals
+  // The larger of each centre's distance to the other's plane, in grid spacings at that centre.
+  double plane_distance_spacings = 0;
+  double step_spacings = 0;  // plane offset where they meet / grid spacing there
+};
+// The tests in the order they are applied; the link is cut by the first that fails.
+enum class SurflingLinkTest { kPass, kNormalAngle, kPlaneDistance, kStep };
+// The one decision BuildSurfaces joins surflings by.
+SurflingLinkTest TestSurflingLink(const Surfling& a, const Surfling& b, const HexGrid& grid,
+                                  const StereoRig& rig, const SurfaceOptions& options,
+                                  SurflingLinkMeasure* measure = nullptr);
+
 // Groups surflings into surfaces and sets each surfling's surface, boundary flag, direction,
 // boundary point and corner flag.
 std::vector<Surface> BuildSurfaces(const std::vector<Texlet>& texlets,

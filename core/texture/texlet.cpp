@@ -124,6 +124,27 @@ double GridSpacingAt(const HexGrid& grid, const StereoRig& rig, double z) {
   return grid.col_pitch * z / rig.camera.fx;
 }
 
+TexletLinkTest TestTexletLink(const Texlet& t, const Texlet& o, const HexGrid& grid,
+                              const StereoRig& rig, const TexletOptions& options,
+                              TexletLinkMeasure* measure) {
+  const Eigen::Vector3d mid = 0.5 * (t.position + o.position);
+  const double spacing = GridSpacingAt(grid, rig, mid.z());
+  const double dist = (t.position - o.position).norm();
+  const double step = std::abs(t.normal.dot(mid - t.position) - o.normal.dot(mid - o.position));
+  const double dot = t.normal.dot(o.normal);
+  if (measure) {
+    measure->distance_spacings = dist / spacing;
+    measure->angle_deg = std::acos(std::clamp(dot, -1.0, 1.0)) * kRadToDeg;
+    measure->step_spacings = step / spacing;
+  }
+  if (dist > options.link_max_spacings * spacing) return TexletLinkTest::kDistance;
+  if (options.link_use_orientation && dot < std::cos(options.link_max_angle_deg * kDegToRad)) {
+    return TexletLinkTest::kNormalAngle;
+  }
+  if (step > options.link_max_step_spacings * spacing) return TexletLinkTest::kStep;
+  return TexletLinkTest::kPass;
+}
+
 namespace {
 
 // Least-squares disparity plane d = a (u - u0) + b (v - v0) + k over the listed pixels.
@@ -300,7 +321,6 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
   }
 
   // Grid neighbours, then the 3D links that survive.
-  const double cos_max = std::cos(options.link_max_angle_deg * kDegToRad);
   for (Texlet& t : texlets) {
     for (int k = 0; k < kHexDirections; ++k) {
       int nr, nc;
@@ -309,14 +329,7 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
       const int j = texlet_of_cell[nr * grid.cols + nc];
       if (j < 0) continue;
       t.grid_neighbours[k] = TexletId(j);
-      const Texlet& o = texlets[j];
-      const double z = 0.5 * (t.position.z() + o.position.z());
-      const double max_dist = options.link_max_spacings * GridSpacingAt(grid, rig, z);
-      if ((t.position - o.position).norm() > max_dist) continue;
-      const Eigen::Vector3d mid = 0.5 * (t.position + o.position);
-      const double step = std::abs(t.normal.dot(mid - t.position) - o.normal.dot(mid - o.position));
-      if (step > options.link_max_step_spacings * GridSpacingAt(grid, rig, mid.z())) continue;
-      if (options.link_use_orientation && t.normal.dot(o.normal) < cos_max) continue;
+      if (TestTexletLink(t, texlets[j], grid, rig, options) != TexletLinkTest::kPass) continue;
       t.neighbours.push_back(TexletId(j));
     }
     std::sort(t.neighbours.begin(), t.neighbours.end());

@@ -103,6 +103,20 @@ struct HexGrid {
 // 3D length (m) of one grid step at depth z (m) for a fronto-parallel surface.
 double GridSpacingAt(const HexGrid& grid, const StereoRig& rig, double z);
 
+// What a 3D link between two grid-neighbouring texlets is decided on, in the options' units.
+struct TexletLinkMeasure {
+  double distance_spacings = 0;  // centre distance / grid spacing at their mean depth
+  double angle_deg = 0;          // between the normals
+  double step_spacings = 0;      // plane offset where they meet / grid spacing there
+};
+// The tests in the order they are applied; a link is cut by the first that fails.
+enum class TexletLinkTest { kPass, kDistance, kNormalAngle, kStep };
+// Measures the pair and applies link_max_spacings, link_max_angle_deg (when
+// link_use_orientation) and link_max_step_spacings; the one decision ExtractTexlets uses.
+TexletLinkTest TestTexletLink(const Texlet& a, const Texlet& b, const HexGrid& grid,
+                              const StereoRig& rig, const TexletOptions& options,
+                              TexletLinkMeasure* measure = nullptr);
+
 // The texlets of the left image that have a valid 3D patch, with their grid neighbours and 3D
 // links. `disparity` follows core/stereo/disparity.h (CV_32F px, NaN invalid).
 std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& disparity,

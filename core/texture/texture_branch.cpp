@@ -47,6 +47,11 @@ TextureBranchResult RunTextureBranch(const StereoFrame& frame, const TextureBran
   r.table = FindTablePlane(r.texlets, frame.rig, options.table);
   FlagOnTable(r.table, options.table, r.texlets, r.surflings, r.surfaces);
   timer.Done("table");
+  if (options.links.record) {
+    r.links = RecordLinkDecisions(r.texlets, r.surflings, r.grid, frame.rig, options.texlets,
+                                  options.surflings, options.surfaces);
+    timer.Done("link records");
+  }
   return r;
 }
 

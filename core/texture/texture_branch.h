@@ -15,6 +15,7 @@
 #include "core/edges/matching.h"
 #include "core/io/stereo_frame.h"
 #include "core/stereo/disparity.h"
+#include "core/texture/link_decisions.h"
 #include "core/texture/seams.h"
 #include "core/texture/surface.h"
 #include "core/texture/surfling.h"
@@ -30,6 +31,7 @@ struct TextureBranchOptions {
   SurflingOptions surflings;
   SurfaceOptions surfaces;
   TableOptions table;
+  LinkRecordOptions links;
   // The `--set` stage names, once (core/common/options.h: StageNames, ApplyStageOverrides...).
   template <class V>
   void VisitStages(V&& v) {
@@ -39,6 +41,7 @@ struct TextureBranchOptions {
     v("surflings", surflings);
     v("surfaces", surfaces);
     v("table", table);
+    v("links", links);
   }
   void Check() const { CheckStages(*this); }
 };
@@ -54,6 +57,7 @@ struct TextureBranchResult {
   std::vector<Surfling> surflings;
   std::vector<Surface> surfaces;
   TablePlane table;
+  LinkDecisions links;  // when options.links.record (core/texture/link_decisions.h)
   std::vector<std::pair<std::string, double>> timings_ms;  // wall-clock ms per step
 };
 

@@ -244,6 +244,29 @@ int AddLabelCan(Scene& scene, double radius, double height, double x, double y, 
   return static_cast<int>(scene.objects.size()) - 1;
 }
 
+int AddLabelFold(Scene& scene, double angle_deg, double width, double height, double x, double y,
+                 int seed) {
+  SceneObject obj;
+  obj.name = "fold" + std::to_string(scene.objects.size());
+  obj.shape.kind = Shape::Kind::kMesh;
+  const float half = static_cast<float>(0.5 * angle_deg * M_PI / 180);
+  const float w = static_cast<float>(0.5 * width), h = static_cast<float>(0.5 * height);
+  const Eigen::Vector3f up = h * Eigen::Vector3f::UnitZ();
+  // In-plane horizontal directions away from the ridge: face 1 to the left, face 2 to the right.
+  const Eigen::Vector3f d1(-std::cos(half), std::sin(half), 0),
+      d2(std::cos(half), std::sin(half), 0);
+  MeshPart left, right;
+  AddQuad(left.mesh, w * d1 + up, -w * d1, up);  // outward normal (-sin, -cos, 0)
+  AddQuad(right.mesh, w * d2 + up, w * d2, up);  // outward normal (sin, -cos, 0)
+  left.material = LabelMaterial({width, height}, seed * 10);
+  right.material = LabelMaterial({width, height}, seed * 10 + 1);
+  obj.parts.push_back(std::move(left));
+  obj.parts.push_back(std::move(right));
+  obj.world_from_object = Place(x, y, 0, 0);
+  scene.objects.push_back(std::move(obj));
+  return static_cast<int>(scene.objects.size()) - 1;
+}
+
 Scene MakeTextureScene(const std::string& name, int width, int height) {
   Scene scene = TextureTestTable(width, height, 3);
   scene.name = name;

@@ -29,6 +29,12 @@ int AddLabelBox(Scene& scene, const Eigen::Vector3d& size, double x, double y, d
                 int seed);
 int AddLabelCan(Scene& scene, double radius, double height, double x, double y, int seed);
 
+// A folded card standing on the table: two label-textured vertical faces, `width` x `height` m
+// each, meeting along a vertical ridge at (x, y) that points at the camera (which looks along
+// +y); their outward normals are `angle_deg` apart, symmetric about -y. Returns the object index.
+int AddLabelFold(Scene& scene, double angle_deg, double width, double height, double x, double y,
+                 int seed);
+
 // The four scenes of the tests: "standing_box", "can", "lying_box", "touching" (a tall and a
 // short box side by side), and "demo" (boxes and a can together, for the benchmark).
 Scene MakeTextureScene(const std::string& name, int width, int height);
