@@ -292,6 +292,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     page.files = std::move(result.files);
     page.raw_files = std::move(result.raw_files);
     page.tables = std::move(result.tables);
+    page.page_data = std::move(result.page_data);
     page.options = PipelineOptionsToJson(options);
     page.option_catalogue = OptionCatalogue(options);
     WriteScenePage(dir, page);

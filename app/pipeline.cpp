@@ -92,6 +92,9 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     if (draw_layers && stage.tables) {
       for (ReportTable& t : stage.tables(state)) result.tables.push_back(std::move(t));
     }
+    if (draw_layers && stage.page_data) {
+      for (auto& d : stage.page_data(state)) result.page_data.push_back(std::move(d));
+    }
   }
   for (auto& row : timing_rows) result.summary.push_back(std::move(row));
   if (inspect) inspect(state);

@@ -98,6 +98,9 @@ struct PipelineStage {
   // Other files beside hierarchy.json (CSV, binary): (relative path, bytes). Paths with a
   // folder ("frames/3.frames") are written but not linked from the page.
   std::vector<std::pair<std::string, std::string>> (*raw_files)(const PipelineState&) = nullptr;
+  // Data for the scene page's scripts (report only): (name, JSON), written as <name>.js beside
+  // the page, which sets window.ECVGRASP_DATA[name] (a file:// page cannot fetch JSON).
+  std::vector<std::pair<std::string, nlohmann::json>> (*page_data)(const PipelineState&) = nullptr;
 };
 
 // Every stage, in run order (app/stages/stages.cpp).
@@ -111,6 +114,8 @@ struct AnalysisResult {
   std::vector<std::pair<std::string, nlohmann::json>> files;   // beside hierarchy.json
   std::vector<std::pair<std::string, std::string>> raw_files;  // beside it too (CSV, binary)
   std::vector<ReportTable> tables;                             // scene page tables
+  // Data of the scene page's scripts (PipelineStage::page_data).
+  std::vector<std::pair<std::string, nlohmann::json>> page_data;
 };
 
 // Runs every stage on the frame. Layers are drawn only when `draw_layers`. `scene`: the

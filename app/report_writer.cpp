@@ -136,6 +136,14 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
   for (const auto& [name, bytes] : in.raw_files) {
     if (name.find('/') == std::string::npos) files.push_back(name);
   }
+  nlohmann::json scripts = nlohmann::json::array();
+  for (const auto& [name, content] : in.page_data) {
+    // JSON is a JavaScript expression; the name is a stage's constant ([a-z0-9_]).
+    WriteTextFile(dir / (name + ".js"),
+                  "window.ECVGRASP_DATA = window.ECVGRASP_DATA || {};\nwindow.ECVGRASP_DATA[\"" +
+                      name + "\"] = " + content.dump() + ";\n");
+    scripts.push_back(name + ".js");
+  }
   const StereoRig& rig = in.frame->rig;
   const nlohmann::json data = {
       {"name", in.name},
@@ -154,6 +162,7 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
       {"option_stages", in.option_catalogue},
       {"warnings", in.warnings},
       {"has_warnings", !in.warnings.empty()},
+      {"scripts", scripts},
   };
   WriteJsonFile(dir / "hierarchy.json", in.hierarchy);
   WriteJsonFile(dir / "options.json", in.options);

@@ -37,6 +37,8 @@ struct ScenePageInput {
   std::vector<std::pair<std::string, nlohmann::json>> files;   // more JSON files beside it
   std::vector<std::pair<std::string, std::string>> raw_files;  // (path, bytes), e.g. trials.csv
   std::vector<ReportTable> tables;                             // the stages' tables
+  // Written as <name>.js (window.ECVGRASP_DATA[name] = JSON) and loaded by the page.
+  std::vector<std::pair<std::string, nlohmann::json>> page_data;
 };
 
 // Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png,

@@ -38,3 +38,227 @@
   var known = buttons.some(function (b) { return b.getAttribute('data-layer') === fromHash; });
   show(known ? fromHash : buttons[0].getAttribute('data-layer'), false);
 })();
+
+// Surface inspector (issue 14): draws the texture branch's link decisions over the surfaces
+// layer, a toggle per fate, and on a click the panel of the surface under the pointer. Its data
+// is texture_inspector.js beside the page (window.ECVGRASP_DATA); every text goes in through
+// textContent, so nothing in the data can become markup.
+(function () {
+  'use strict';
+  var data = window.ECVGRASP_DATA && window.ECVGRASP_DATA.texture_inspector;
+  var section = document.getElementById('inspector');
+  if (!data || !section) return;
+  section.hidden = false;
+  var SVG = 'http://www.w3.org/2000/svg';
+  var colours = {
+    'kept': '#b0b0b0', 'distance': '#1e88e5', 'normal angle': '#e53935', 'step': '#fb8c00',
+    'seam': '#8e24aa', 'colour': '#43a047', 'plane distance': '#00acc1'
+  };
+  function el(tag, text, attrs) {
+    var e = document.createElement(tag);
+    if (text !== undefined && text !== null) e.textContent = String(text);
+    for (var k in attrs || {}) e.setAttribute(k, attrs[k]);
+    return e;
+  }
+  function sv(tag, attrs) {
+    var e = document.createElementNS(SVG, tag);
+    for (var k in attrs || {}) e.setAttribute(k, attrs[k]);
+    return e;
+  }
+  function rows(kind) {
+    if (!data.links) return [];
+    return data.links[kind].rows.map(function (r) { return r.split(' ').map(Number); });
+  }
+  var fates = data.links ? data.links.fates : [];
+  var W = data.width, H = data.height, px = data.texlet_px;
+  var surfling = data.surflings;  // [surface, pool, texlets, boundary, corner, u, v]
+  var texletSurface = data.texlet_surfling.map(function (s) { return s >= 0 ? surfling[s][0] : -1; });
+  var links = { texlet: rows('texlet_links'), surfling: rows('surfling_links') };
+
+  var view = document.getElementById('inspector-view');
+  var img = el('img', null, { src: 'layers/texture-surfaces.png', alt: 'surfaces layer' });
+  view.appendChild(img);
+  var svg = sv('svg', { viewBox: '0 0 ' + W + ' ' + H, preserveAspectRatio: 'none', id: 'inspector-svg' });
+  view.appendChild(svg);
+  var groups = {};
+  ['texlet', 'surfling'].forEach(function (kind) {
+    var byFate = {};
+    links[kind].forEach(function (r) {
+      var f = fates[r[2]];
+      if (!byFate[f]) {
+        byFate[f] = sv('g', { 'data-kind': kind, 'data-reason': f, stroke: colours[f] || '#000',
+                              'stroke-width': kind === 'surfling' ? 2.5 : 1.2,
+                              'stroke-dasharray': kind === 'surfling' ? '5 3' : 'none' });
+      }
+      var a, b;
+      if (kind === 'texlet') a = [px[2 * r[0]], px[2 * r[0] + 1]], b = [px[2 * r[1]], px[2 * r[1] + 1]];
+      else a = [surfling[r[0]][5], surfling[r[0]][6]], b = [surfling[r[1]][5], surfling[r[1]][6]];
+      byFate[f].appendChild(sv('line', { x1: a[0], y1: a[1], x2: b[0], y2: b[1] }));
+    });
+    groups[kind] = byFate;
+  });
+  var gtGroup = sv('g', { id: 'inspector-gt', fill: '#ff1744', stroke: 'none' });
+  var highlight = sv('g', { id: 'inspector-highlight', fill: 'none', stroke: '#ffffff', 'stroke-width': 1.5 });
+  // Surfling links over texlet links; kept links (most of them) start hidden.
+  ['texlet', 'surfling'].forEach(function (kind) {
+    Object.keys(groups[kind]).forEach(function (f) {
+      var g = groups[kind][f];
+      if (f === 'kept') g.style.display = 'none';
+      svg.appendChild(g);
+    });
+  });
+  gtGroup.style.display = 'none';
+  svg.appendChild(gtGroup);
+  svg.appendChild(highlight);
+
+  var legend = document.getElementById('link-legend');
+  ['texlet', 'surfling'].forEach(function (kind) {
+    if (!data.links) return;
+    var info = data.links[kind + '_links'];
+    legend.appendChild(el('div', kind === 'texlet' ? 'Texlet links (' + info.counts.considered + ')'
+                                                    : 'Surfling links, dashed (' + info.counts.considered + ')',
+                          { 'class': 'hint' }));
+    fates.forEach(function (f) {
+      var n = info.counts[f];
+      if (!n) return;
+      var box = el('input', null, { type: 'checkbox', 'data-kind': kind, 'data-reason': f });
+      box.checked = groups[kind][f].style.display !== 'none';
+      box.addEventListener('change', function () {
+        groups[kind][f].style.display = box.checked ? '' : 'none';
+      });
+      var label = el('label');
+      label.appendChild(box);
+      label.appendChild(el('span', null, { 'class': 'swatch', style: 'background-color: ' + (colours[f] || '#000') }));
+      var t = info.thresholds[f];
+      label.appendChild(document.createTextNode(f + ': ' + n + (t ? ' (' + t.option + ' = ' + t.value + ')' : '')));
+      legend.appendChild(label);
+    });
+  });
+
+  if (data.gt) {
+    var gl = document.getElementById('gt-legend');
+    gl.hidden = false;
+    var r = Math.max(1.5, 0.5 * data.cell_radius_px);
+    data.gt.foreign_texlets.forEach(function (i) {
+      gtGroup.appendChild(sv('circle', { cx: px[2 * i], cy: px[2 * i + 1], r: r }));
+    });
+    var box = el('input', null, { type: 'checkbox', id: 'gt-toggle' });
+    box.addEventListener('change', function () { gtGroup.style.display = box.checked ? '' : 'none'; });
+    var label = el('label');
+    label.appendChild(box);
+    label.appendChild(el('span', null, { 'class': 'swatch', style: 'background-color: #ff1744' }));
+    label.appendChild(document.createTextNode('texlets of a surface that is mostly another object: ' +
+                                              data.gt.foreign_texlets.length));
+    gl.appendChild(label);
+    var list = el('ul', null, { id: 'gt-objects' });
+    data.gt.objects.forEach(function (o) {
+      list.appendChild(el('li', o.name + ' (GT id ' + o.gt_id + '): majority of ' + o.surfaces +
+                                ' surface(s) of 20+ texlets', { 'data-gt-id': o.gt_id, 'data-surfaces': o.surfaces }));
+    });
+    gl.appendChild(list);
+  }
+
+  function fmt(v, d) { return Number(v).toFixed(d); }
+  var unitsOf = { 'distance': 'grid spacings', 'normal angle': 'deg', 'step': 'grid spacings',
+                  'colour': 'Delta E', 'plane distance': 'grid spacings' };
+  // The measured value of the test that cut a link, by kind and fate (columns of links.json).
+  function measured(kind, r) {
+    var f = fates[r[2]];
+    var col = kind === 'texlet' ? { 'distance': 3, 'normal angle': 4, 'step': 5, 'colour': 6 }
+                                : { 'normal angle': 3, 'plane distance': 4, 'step': 5 };
+    if (!(f in col)) return null;
+    return r[col[f]];
+  }
+  function describe(kind, r) {
+    var f = fates[r[2]];
+    var v = measured(kind, r);
+    var t = data.links[kind + '_links'].thresholds[f];
+    var text = kind + 's ' + r[0] + '–' + r[1] + ': ' + f;
+    if (v !== null && t) text += ' ' + fmt(v, 2) + ' ' + unitsOf[f] + ' > ' + t.option + ' = ' + t.value;
+    if (f === 'seam') text += ' (3D tests passed: step ' + fmt(r[5], 2) + ', angle ' + fmt(r[4], 1) + ' deg)';
+    return text;
+  }
+
+  var panel = document.getElementById('inspector-panel');
+  function inspect(sid) {
+    var s = data.surfaces[sid];
+    panel.textContent = '';
+    panel.setAttribute('data-surface', String(sid));
+    panel.appendChild(el('h3', 'Surface ' + sid + (s.is_table ? ' (the table)' : s.on_table ? ' (on the table)' : '')));
+    var dl = el('dl');
+    function row(key, name, value) {
+      dl.appendChild(el('dt', name));
+      dl.appendChild(el('dd', value, { 'data-key': key }));
+    }
+    row('texlets', 'texlets', s.texlets);
+    row('surflings', 'surflings', s.surflings);
+    row('boundary', 'boundary surflings', s.boundary);
+    row('corners', 'corners', s.corners);
+    row('plane_rms_mm', 'plane fit RMS (mm)', fmt(s.plane_rms_mm, 2));
+    row('normal', 'normal (camera)', s.normal.map(function (x) { return fmt(x, 3); }).join(', '));
+    if ('purity' in s) {
+      row('gt_id', 'majority GT object', s.gt_id === 1 ? 'table (GT id 1)' : s.gt_id === 0 ? 'nothing' : 'object ' + (s.gt_id - 2) + ' (GT id ' + s.gt_id + ')');
+      row('purity', 'purity', fmt(100 * s.purity, 1) + '%');
+    }
+    panel.appendChild(dl);
+    // Per neighbouring surface: the surfling links between them (each cut, or they would be one
+    // surface) and the texlet links between their texlets, by fate.
+    var nb = {};
+    function entry(o) { return nb[o] || (nb[o] = { surfling: [], texlet: {} }); }
+    links.surfling.forEach(function (r) {
+      var a = surfling[r[0]][0], b = surfling[r[1]][0];
+      if (a === b || (a !== sid && b !== sid)) return;
+      entry(a === sid ? b : a).surfling.push(r);
+    });
+    links.texlet.forEach(function (r) {
+      var a = texletSurface[r[0]], b = texletSurface[r[1]];
+      if (a < 0 || b < 0 || a === b || (a !== sid && b !== sid)) return;
+      var e = entry(a === sid ? b : a), f = fates[r[2]];
+      (e.texlet[f] = e.texlet[f] || []).push(r);
+    });
+    var others = Object.keys(nb).map(Number).sort(function (a, b) { return a - b; });
+    panel.appendChild(el('h4', 'Neighbouring surfaces: ' + others.length));
+    var ul = el('ul', null, { id: 'inspector-neighbours' });
+    others.forEach(function (o) {
+      var li = el('li', null, { 'data-neighbour': o });
+      li.appendChild(el('b', 'surface ' + o + ' (' + data.surfaces[o].texlets + ' texlets)'));
+      var inner = el('ul');
+      nb[o].surfling.forEach(function (r) { inner.appendChild(el('li', describe('surfling', r), { 'data-kind': 'surfling', 'data-reason': fates[r[2]] })); });
+      Object.keys(nb[o].texlet).forEach(function (f) {
+        var list = nb[o].texlet[f];
+        var text = list.length + ' texlet link(s) ' + (f === 'kept' ? 'kept' : 'cut by ' + f);
+        if (f !== 'kept' && f !== 'seam') {
+          var vs = list.map(function (r) { return measured('texlet', r); }).sort(function (a, b) { return a - b; });
+          text += ', median ' + fmt(vs[Math.floor(vs.length / 2)], 2) + ' ' + unitsOf[f] + ' > ' +
+                  data.links.texlet_links.thresholds[f].option + ' = ' + data.links.texlet_links.thresholds[f].value;
+        }
+        inner.appendChild(el('li', text, { 'data-kind': 'texlet', 'data-reason': f, 'data-count': list.length }));
+      });
+      li.appendChild(inner);
+      ul.appendChild(li);
+    });
+    panel.appendChild(ul);
+    highlight.textContent = '';
+    var r = Math.max(1.5, 0.6 * data.cell_radius_px);
+    for (var i = 0; i < texletSurface.length; i++) {
+      if (texletSurface[i] === sid) highlight.appendChild(sv('circle', { cx: px[2 * i], cy: px[2 * i + 1], r: r }));
+    }
+  }
+  svg.addEventListener('click', function (e) {
+    var box = svg.getBoundingClientRect();
+    var x = (e.clientX - box.left) * W / box.width, y = (e.clientY - box.top) * H / box.height;
+    var best = -1, bestD = Infinity;
+    for (var i = 0; i < texletSurface.length; i++) {
+      var d = (px[2 * i] - x) * (px[2 * i] - x) + (px[2 * i + 1] - y) * (px[2 * i + 1] - y);
+      if (d < bestD) { bestD = d; best = i; }
+    }
+    if (best < 0 || bestD > 4 * data.cell_radius_px * data.cell_radius_px) return;
+    if (texletSurface[best] < 0) {
+      panel.textContent = '';
+      panel.removeAttribute('data-surface');
+      panel.appendChild(el('p', 'Texlet ' + best + ' belongs to no surfling (its colour pool was smaller than surflings.min_texlets).'));
+      return;
+    }
+    inspect(texletSurface[best]);
+  });
+})();

@@ -1,10 +1,89 @@
 // SPDX-License-Identifier: MIT
 // The ECV texture branch: disparity -> texlets -> seams (along the edge branch's contours, so
 // it runs after the edge stage) -> surflings -> surfaces -> table flags.
+#include <cmath>
+#include <map>
+
 #include "app/stages/stages.h"
+#include "core/texture/surface_truth.h"
 #include "render/overlay/texture_layers.h"
 
 namespace ecvgrasp {
+
+namespace {
+
+double Round(double v, double unit) { return std::round(v / unit) * unit; }
+
+// What the scene page's link layer and surface inspector draw and list (report_templates/
+// report.js): texlet pixels and memberships, surfling and surface summaries, the link decisions
+// as recorded (links.json's rows), and on rendered scenes each surface's ground-truth object
+// (the majority GT id at its texlets' pixels), its purity and the texlets of other objects.
+nlohmann::json InspectorData(const PipelineState& state) {
+  const TextureBranchResult& t = *state.texture;
+  nlohmann::json px = nlohmann::json::array(), surfling = nlohmann::json::array();
+  for (const Texlet& x : t.texlets) {
+    px.push_back(Round(x.pixel.x(), 0.1));
+    px.push_back(Round(x.pixel.y(), 0.1));
+    surfling.push_back(x.surfling.value);
+  }
+  nlohmann::json surflings = nlohmann::json::array();
+  for (const Surfling& s : t.surflings) {
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (TexletId id : s.texlets) c += t.texlets[id.value].pixel;
+    c /= std::max<size_t>(1, s.texlets.size());
+    surflings.push_back({s.surface.value, s.pool, static_cast<int>(s.texlets.size()),
+                         s.boundary ? 1 : 0, s.corner ? 1 : 0, Round(c.x(), 0.1),
+                         Round(c.y(), 0.1)});
+  }
+  const GroundTruth& gt = state.frame.gt;
+  const bool has_gt = !gt.empty() && !gt.ids.empty();
+  SurfacesTruth truth;
+  if (has_gt) truth = ComputeSurfacesTruth(t.texlets, t.surflings, t.surfaces, gt.ids);
+  nlohmann::json surfaces = nlohmann::json::array();
+  for (const Surface& f : t.surfaces) {
+    int corners = 0;
+    for (SurflingId b : f.boundary_surflings) corners += t.surflings[b.value].corner ? 1 : 0;
+    nlohmann::json j = {
+        {"id", f.id.value},
+        {"texlets", f.texlet_count},
+        {"surflings", static_cast<int>(f.surflings.size())},
+        {"boundary", static_cast<int>(f.boundary_surflings.size())},
+        {"corners", corners},
+        {"plane_rms_mm", Round(f.plane_rms * 1000, 0.01)},
+        {"normal",
+         {Round(f.normal.x(), 0.001), Round(f.normal.y(), 0.001), Round(f.normal.z(), 0.001)}},
+        {"is_table", f.is_table},
+        {"on_table", f.on_table}};
+    if (has_gt) {
+      j["gt_id"] = truth.surfaces[f.id.value].gt_id;
+      j["purity"] = Round(truth.surfaces[f.id.value].purity, 1e-4);
+    }
+    surfaces.push_back(std::move(j));
+  }
+  nlohmann::json out = {
+      {"width", state.frame.left.cols},
+      {"height", state.frame.left.rows},
+      {"cell_radius_px", Round(t.grid.radius, 0.01)},
+      {"texlet_px", std::move(px)},
+      {"texlet_surfling", std::move(surfling)},
+      {"surfling_columns", {"surface", "pool", "texlets", "boundary", "corner", "u", "v"}},
+      {"surflings", std::move(surflings)},
+      {"surfaces", std::move(surfaces)}};
+  if (t.links.recorded) out["links"] = LinkDecisionsToJson(t.links);
+  if (has_gt) {
+    nlohmann::json objects = nlohmann::json::array();
+    for (const auto& [id, n] : truth.surfaces_per_object) {
+      const std::string name = id == 0   ? "nothing"
+                               : id == 1 ? "table"
+                                         : "object " + std::to_string(id - 2);
+      objects.push_back({{"gt_id", id}, {"name", name}, {"surfaces", n}});
+    }
+    out["gt"] = {{"foreign_texlets", truth.foreign_texlets}, {"objects", std::move(objects)}};
+  }
+  return out;
+}
+
+}  // namespace
 
 PipelineStage TextureStage() {
   PipelineStage s;
@@ -40,6 +119,10 @@ PipelineStage TextureStage() {
       files.emplace_back("links.json", LinkDecisionsToJson(t.links));
     }
     return files;
+  };
+  s.page_data = [](const PipelineState& state) {
+    return std::vector<std::pair<std::string, nlohmann::json>>{
+        {"texture_inspector", InspectorData(state)}};
   };
   return s;
 }

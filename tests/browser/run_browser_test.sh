@@ -12,6 +12,9 @@ rm -rf "$scratch"; mkdir -p "$scratch"
 demo_scenes="$(ls "$scenes/demo"/*.json | wc -l)"
 index="$("$bin" demo --out "$scratch/demo" --set render.spp=1 | tail -n 1)"
 node "$here/check_report.mjs" "$index" --scenes "$demo_scenes"
+# The surface inspector of the two touching boxes: panel numbers, fate toggles (issue 14).
+node "$here/check_inspector.mjs" "$scratch/demo/scenes/saltbox-teabox-touching/index.html" \
+  "$scratch/inspector-double_touching.png"
 
 # A scene name and category with markup must show literally and inject nothing.
 mkdir -p "$scratch/evil/objects"
