@@ -145,6 +145,8 @@ PipelineStage GraspStage() {
     c.push_back({"grasps unreachable (kept, marked)", unreachable});
     c.push_back({"grasps discarded: collision with the visual representation", discarded_visual});
     c.push_back({"grasps discarded: collision with the table", discarded_table});
+    c.push_back({"edge grasps skipped: no contour pairs", g.skipped_no_contour_pairs});
+    c.push_back({"surface grasps skipped: no surfaces", g.skipped_no_surfaces});
     return c;
   };
   return s;

@@ -265,6 +265,7 @@ GraspSet GenerateGrasps(const GraspInput& in, const HandModel& hand, const Grasp
   if (o.edge_grasps) {
     if (!in.contours || !in.contour_pairs || in.contour_pairs->empty()) {
       set.notes.push_back("no contour pairs: no edge grasps");
+      set.skipped_no_contour_pairs = 1;
     } else {
       EdgeCandidates(in, o, set.counts, candidates);
     }
@@ -272,6 +273,7 @@ GraspSet GenerateGrasps(const GraspInput& in, const HandModel& hand, const Grasp
   if (o.surface_grasps) {
     if (!in.surfaces || !in.surflings || in.surfaces->empty()) {
       set.notes.push_back("no surfaces: no surface grasps");
+      set.skipped_no_surfaces = 1;
     } else {
       SurfaceCandidates(in, o, FrictionHalfAngle(o.mu), set.counts, candidates);
     }

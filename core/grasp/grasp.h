@@ -110,6 +110,10 @@ struct GraspSet {
   std::map<EgaType, EgaCounts> counts;                     // every type present
   // Why a whole family produced nothing, e.g. "no contour pairs", "no surfaces".
   std::vector<std::string> notes;
+  // The same, counted: edge EGAs skipped because the hierarchy has no contour pairs, surface
+  // EGAs skipped because it has no surfaces (each 0 or 1 per scene; the report adds them up).
+  long skipped_no_contour_pairs = 0;
+  long skipped_no_surfaces = 0;
 };
 
 // Re-expresses every grasp (contacts, approach, hand pose) in the world frame.

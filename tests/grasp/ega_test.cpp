@@ -294,9 +294,61 @@ TEST(Egas, EmptyHierarchyGivesNoGraspsAndSaysWhy) {
   ASSERT_EQ(set.notes.size(), 2u);
   EXPECT_EQ(set.notes[0], "no contour pairs: no edge grasps");
   EXPECT_EQ(set.notes[1], "no surfaces: no surface grasps");
+  EXPECT_EQ(set.skipped_no_contour_pairs, 1);
+  EXPECT_EQ(set.skipped_no_surfaces, 1);
   EXPECT_EQ(set.counts.size(), 6u);
+  for (const auto& [type, c] : set.counts) EXPECT_EQ(c, EgaCounts{}) << ToString(type);
   GraspInput nothing;  // null pointers: the same
-  EXPECT_EQ(GenerateGrasps(nothing, MakeSdh2(), GraspOptions{}).notes.size(), 2u);
+  const GraspSet none = GenerateGrasps(nothing, MakeSdh2(), GraspOptions{});
+  EXPECT_TRUE(none.grasps.empty());
+  EXPECT_EQ(none.notes.size(), 2u);
+  EXPECT_EQ(none.skipped_no_contour_pairs + none.skipped_no_surfaces, 2);
+}
+
+TEST(Egas, AHierarchyWithoutContoursOrWithoutSurfacesSkipsThatFamilyAndCountsWhy) {
+  // Surfaces only (the 4 x 6 rectangle of SurfaceEgas): surface grasps, no edge grasps.
+  Hierarchy surfaces_only;
+  AddGridSurface(surfaces_only, 4, 6, 0.015, 0.015, 0.6);
+  const GraspSet s = GenerateGrasps(surfaces_only.Input(), MakeSdh2(), NoCollisions());
+  EXPECT_FALSE(s.grasps.empty());
+  for (const Grasp& g : s.grasps) EXPECT_EQ(ToString(g.type)[0], 's') << g;
+  EXPECT_EQ(s.skipped_no_contour_pairs, 1);
+  EXPECT_EQ(s.skipped_no_surfaces, 0);
+  ASSERT_EQ(s.notes.size(), 1u);
+  EXPECT_EQ(s.notes[0], "no contour pairs: no edge grasps");
+  // Contours without a single pair are no contour pairs either.
+  Contour lone;
+  lone.id = ContourId{0};
+  lone.direction = Vector3d(0, 1, 0);
+  lone.length = 0.08;
+  surfaces_only.contours.push_back(lone);
+  EXPECT_EQ(
+      GenerateGrasps(surfaces_only.Input(), MakeSdh2(), NoCollisions()).skipped_no_contour_pairs,
+      1);
+
+  // Contour pairs only: edge grasps, no surface grasps.
+  Hierarchy contours_only;
+  for (int k = 0; k < 2; ++k) {
+    Contour c;
+    c.id = ContourId{k};
+    c.centre = Vector3d(0.06 * k, 0, 0.6);
+    c.direction = Vector3d(0, 1, 0);
+    c.length = 0.08;
+    c.confidence = 0.9;
+    contours_only.contours.push_back(c);
+  }
+  ContourPair p;
+  p.a = ContourId{0};
+  p.b = ContourId{1};
+  p.normal = Vector3d(0, 0, -1);
+  contours_only.pairs.push_back(p);
+  const GraspSet e = GenerateGrasps(contours_only.Input(), MakeSdh2(), NoCollisions());
+  EXPECT_EQ(e.grasps.size(), 5u);  // 1 e2EGA1, 2 e2EGA2, 2 e2EGA3 (see EdgeEgas above)
+  for (const Grasp& g : e.grasps) EXPECT_EQ(ToString(g.type)[0], 'e') << g;
+  EXPECT_EQ(e.skipped_no_contour_pairs, 0);
+  EXPECT_EQ(e.skipped_no_surfaces, 1);
+  ASSERT_EQ(e.notes.size(), 1u);
+  EXPECT_EQ(e.notes[0], "no surfaces: no surface grasps");
 }
 
 TEST(Egas, UnreachableGraspsAreKeptAndMarked) {
