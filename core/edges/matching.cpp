@@ -277,6 +277,7 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
   for (const auto& p : right) max_length = std::max(max_length, p.length);
   const double half_extent = 0.5 * max_length + options.row_tolerance;
   const PinholeCamera& cam = rig.camera;
+  const PinholeCamera right_cam = rig.RightCamera();
 
   std::vector<LineSegment3D> out;
   for (const Feature& f : fl) {
@@ -298,7 +299,8 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
     s.disparity = fwd.disparity;
     s.position = rig.Triangulate(p.position.x(), p.position.y(), fwd.disparity);
     // Direction: intersection of the planes through each camera centre and its 2D line. Both
-    // rectified cameras share K and orientation, so plane normals are ray cross products.
+    // rectified cameras share their orientation, so plane normals are ray cross products (the
+    // right camera's rays through its own principal point).
     const Eigen::Vector2d tl = p.Tangent();
     Eigen::Vector2d tr = q.Tangent();
     if (fwd.flipped) tr = -tr;
@@ -306,8 +308,8 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
     const Eigen::Vector3d nl =
         cam.RayZ1(p.position.x() - tl.x(), p.position.y() - tl.y())
             .cross(cam.RayZ1(p.position.x() + tl.x(), p.position.y() + tl.y()));
-    const Eigen::Vector3d nr = cam.RayZ1(ql.x() - tr.x(), ql.y() - tr.y())
-                                   .cross(cam.RayZ1(ql.x() + tr.x(), ql.y() + tr.y()));
+    const Eigen::Vector3d nr = right_cam.RayZ1(ql.x() - tr.x(), ql.y() - tr.y())
+                                   .cross(right_cam.RayZ1(ql.x() + tr.x(), ql.y() + tr.y()));
     Eigen::Vector3d dir = nl.cross(nr);
     if (dir.norm() < 1e-12) continue;
     dir.normalize();

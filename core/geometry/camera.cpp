@@ -34,8 +34,15 @@ Eigen::Matrix<double, 3, 4> StereoRig::P1() const {
 
 Eigen::Matrix<double, 3, 4> StereoRig::P2() const {
   Eigen::Matrix<double, 3, 4> p = P1();
+  p(0, 2) += doffs;
   p(0, 3) = -camera.fx * baseline;
   return p;
+}
+
+PinholeCamera StereoRig::RightCamera() const {
+  PinholeCamera right = camera;
+  right.cx += doffs;
+  return right;
 }
 
 Eigen::Vector3d StereoRig::Triangulate(double u_left, double v, double disparity) const {
@@ -50,7 +57,7 @@ Eigen::Vector4d TablePlaneInCam(const Eigen::Isometry3d& world_from_cam) {
 }
 
 Eigen::Vector2d StereoRig::ProjectRight(const Eigen::Vector3d& p_in_cam) const {
-  return camera.Project(p_in_cam - Eigen::Vector3d(baseline, 0, 0));
+  return RightCamera().Project(p_in_cam - Eigen::Vector3d(baseline, 0, 0));
 }
 
 }  // namespace ecvgrasp

@@ -29,11 +29,15 @@ struct PinholeCamera {
   bool operator==(const PinholeCamera& o) const;
 };
 
-// A rectified stereo rig: both cameras share K and orientation; the right camera centre sits
-// at +baseline along the left camera's x axis. Disparity d = u_left - u_right = fx * B / Z.
+// A rectified stereo rig: both cameras share focal lengths, rows and orientation; the right
+// camera centre sits at +baseline along the left camera's x axis, and its principal point at
+// cx + doffs (Middlebury's doffs; P2's cx - P1's cx from stereoRectify without
+// CALIB_ZERO_DISPARITY; 0 for rendered pairs). Measured disparity
+// d = u_left - u_right = fx * B / Z - doffs.
 struct StereoRig {
-  PinholeCamera camera;    // intrinsics of both rectified images
+  PinholeCamera camera;    // intrinsics of the left rectified image (and the right's but cx)
   double baseline = 0.12;  // m
+  double doffs = 0;        // px: right principal point's x minus the left one's
   // Known for rendered scenes (and calibrated setups); absent for an arbitrary real pair.
   std::optional<Eigen::Isometry3d> world_from_cam;  // left camera
   // Supporting plane n.x + d = 0 in the left camera frame, |n| = 1, n pointing up (away from
@@ -43,8 +47,11 @@ struct StereoRig {
   // 3x4 projection matrices of the rectified pair, as OpenCV's stereoRectify gives them.
   Eigen::Matrix<double, 3, 4> P1() const;
   Eigen::Matrix<double, 3, 4> P2() const;
-  double DisparityFromDepth(double z) const { return camera.fx * baseline / z; }
-  double DepthFromDisparity(double d) const { return camera.fx * baseline / d; }
+  // Measured disparities (u_left - u_right, doffs included).
+  double DisparityFromDepth(double z) const { return camera.fx * baseline / z - doffs; }
+  double DepthFromDisparity(double d) const { return camera.fx * baseline / (d + doffs); }
+  // The right rectified camera: `camera` with its principal point at cx + doffs.
+  PinholeCamera RightCamera() const;
   // Point in the left camera frame from a left pixel and its disparity.
   Eigen::Vector3d Triangulate(double u_left, double v, double disparity) const;
   // Pixel of a left-camera-frame point in the right image.

@@ -3,8 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <map>
 #include <opencv2/core/eigen.hpp>
+#include <sstream>
 
 #include "core/common/errors.h"
 
@@ -86,6 +90,175 @@ cv::Size ReadImageSize(const cv::FileStorage& fs, const std::filesystem::path& f
   throw InputError(file.string(), "image_width", "missing (and image_height)");
 }
 
+// A rectified right camera must share the left one's focal lengths and rows; its principal
+// point may sit elsewhere along x (doffs = cx_right - cx_left). `fx, fy, cy` are the right
+// camera's, compared with the left camera's.
+void CheckRightCamera(const PinholeCamera& left, double fx, double fy, double cy,
+                      const std::filesystem::path& file, const char* key) {
+  const double tol = 1e-6 * left.fx;
+  if (std::abs(fx - left.fx) > tol || std::abs(fy - left.fy) > tol) {
+    throw InputError(file.string(), key,
+                     fmt::format("focal length {} / {} px differs from the left camera's {} / {}: "
+                                 "not a rectified pair",
+                                 fx, fy, left.fx, left.fy));
+  }
+  if (std::abs(cy - left.cy) > 1e-3) {
+    throw InputError(file.string(), key,
+                     fmt::format("principal point row {} px differs from the left camera's {}: "
+                                 "rows disagree, not a rectified pair",
+                                 cy, left.cy));
+  }
+}
+
+// The right camera of a rectified P2 = [fx 0 cx' -fx B; 0 fy cy 0; 0 0 1 0]: doffs and baseline.
+void ReadP2(const cv::Mat& p2, const PinholeCamera& left, const std::filesystem::path& file,
+            StereoRig& rig) {
+  CheckRightCamera(left, p2.at<double>(0, 0), p2.at<double>(1, 1), p2.at<double>(1, 2), file, "P2");
+  if (std::abs(p2.at<double>(1, 3)) > 1e-9 * std::abs(p2.at<double>(0, 3))) {
+    throw InputError(file.string(), "P2", "vertical stereo rigs are not supported");
+  }
+  if (p2.at<double>(0, 1) != 0 || p2.at<double>(1, 0) != 0 || p2.at<double>(2, 0) != 0 ||
+      p2.at<double>(2, 1) != 0 || p2.at<double>(2, 2) != 1 || p2.at<double>(2, 3) != 0) {
+    throw InputError(file.string(), "P2",
+                     "not a rectified projection [fx 0 cx t; 0 fy cy 0; 0 0 1 0]");
+  }
+  rig.baseline = -p2.at<double>(0, 3) / p2.at<double>(0, 0);
+  rig.doffs = p2.at<double>(0, 2) - left.cx;
+}
+
+bool IsMiddleburyCalib(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t start = line.find_first_not_of(" \t\r");
+    if (start == std::string::npos) continue;
+    return line.compare(start, 5, "cam0=") == 0 || line.compare(start, 5, "cam1=") == 0;
+  }
+  return false;
+}
+
+double ParseNumber(const std::string& text, const std::filesystem::path& file,
+                   const std::string& key) {
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  double v = 0;
+  std::string rest;
+  if (!(in >> v) || (in >> rest) || !std::isfinite(v)) {
+    throw InputError(file.string(), key, fmt::format("'{}' is not a finite number", text));
+  }
+  return v;
+}
+
+// Middlebury's calib.txt (stereo datasets 2014 and later): key=value lines; cam0 and cam1 as
+// [f 0 cx; 0 f cy; 0 0 1] in px, doffs = cx1 - cx0 (px), baseline (mm), width, height (px),
+// and ndisp, isint, vmin, vmax, dyavg, dymax (the dataset's own, not needed here).
+CalibrationFile ReadMiddleburyCalib(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::map<std::string, std::string> values;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) {
+      throw InputError(file.string(), fmt::format("line {}", line_number),
+                       "expected key=value (Middlebury calib.txt)");
+    }
+    auto trim = [](std::string t) {
+      const size_t a = t.find_first_not_of(" \t"), b = t.find_last_not_of(" \t");
+      return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
+    };
+    const std::string key = trim(line.substr(0, eq));
+    static const char* kKnown[] = {"cam0",  "cam1",  "doffs", "baseline", "width", "height",
+                                   "ndisp", "isint", "vmin",  "vmax",     "dyavg", "dymax"};
+    if (std::find_if(std::begin(kKnown), std::end(kKnown),
+                     [&](const char* k) { return key == k; }) == std::end(kKnown)) {
+      throw InputError(file.string(), key.empty() ? fmt::format("line {}", line_number) : key,
+                       "unknown key (Middlebury calib.txt has cam0, cam1, doffs, baseline, "
+                       "width, height, ndisp, isint, vmin, vmax, dyavg, dymax)");
+    }
+    if (!values.emplace(key, trim(line.substr(eq + 1))).second) {
+      throw InputError(file.string(), key, "given twice");
+    }
+  }
+  auto get = [&](const std::string& key) -> const std::string& {
+    const auto it = values.find(key);
+    if (it == values.end()) throw InputError(file.string(), key, "missing (Middlebury calib.txt)");
+    return it->second;
+  };
+  auto matrix = [&](const std::string& key) {
+    std::string t = get(key);
+    if (t.size() < 2 || t.front() != '[' || t.back() != ']') {
+      throw InputError(file.string(), key, "expected [f 0 cx; 0 f cy; 0 0 1]");
+    }
+    t = t.substr(1, t.size() - 2);
+    std::vector<std::vector<double>> rows(1);
+    std::istringstream items(t);
+    items.imbue(std::locale::classic());
+    std::string item;
+    while (items >> item) {
+      std::string number;
+      for (char ch : item) {
+        if (ch == ';') {
+          if (!number.empty()) rows.back().push_back(ParseNumber(number, file, key));
+          number.clear();
+          rows.emplace_back();
+        } else {
+          number += ch;
+        }
+      }
+      if (!number.empty()) rows.back().push_back(ParseNumber(number, file, key));
+    }
+    if (rows.size() != 3 || rows[0].size() != 3 || rows[1].size() != 3 || rows[2].size() != 3) {
+      throw InputError(file.string(), key, "expected a 3x3 matrix [f 0 cx; 0 f cy; 0 0 1]");
+    }
+    if (rows[0][1] != 0 || rows[1][0] != 0 || rows[2][0] != 0 || rows[2][1] != 0 ||
+        rows[2][2] != 1) {
+      throw InputError(file.string(), key, "not a camera matrix [f 0 cx; 0 f cy; 0 0 1]");
+    }
+    return rows;
+  };
+  auto whole = [&](const std::string& key) {
+    const double v = ParseNumber(get(key), file, key);
+    if (v < 16 || v != std::floor(v) || v > 1e6) {
+      throw InputError(file.string(), key, "image size must be whole pixels >= 16");
+    }
+    return static_cast<int>(v);
+  };
+  CalibrationFile out;
+  PinholeCamera cam;
+  cam.width = whole("width");
+  cam.height = whole("height");
+  const auto k0 = matrix("cam0");
+  cam.fx = k0[0][0];
+  cam.fy = k0[1][1];
+  cam.cx = k0[0][2];
+  cam.cy = k0[1][2];
+  if (!(cam.fx > 0) || !(cam.fy > 0)) {
+    throw InputError(file.string(), "cam0", "focal length must be > 0");
+  }
+  const auto k1 = matrix("cam1");
+  CheckRightCamera(cam, k1[0][0], k1[1][1], k1[1][2], file, "cam1");
+  const double doffs = ParseNumber(get("doffs"), file, "doffs");
+  if (std::abs(doffs - (k1[0][2] - cam.cx)) > 0.01) {
+    throw InputError(file.string(), "doffs",
+                     fmt::format("{} px disagrees with cam1's cx - cam0's cx = {} px", doffs,
+                                 k1[0][2] - cam.cx));
+  }
+  const double baseline_mm = ParseNumber(get("baseline"), file, "baseline");
+  if (!(baseline_mm > 0)) throw InputError(file.string(), "baseline", "must be > 0 mm");
+  for (const char* key : {"ndisp", "isint", "vmin", "vmax", "dyavg", "dymax"}) {
+    if (values.count(key)) ParseNumber(values.at(key), file, key);
+  }
+  out.image_size = {cam.width, cam.height};
+  out.rig.camera = cam;
+  out.rig.baseline = baseline_mm / 1000;
+  out.rig.doffs = doffs;
+  return out;
+}
+
 }  // namespace
 
 CalibrationFile ReadCalibration(const std::filesystem::path& file) {
@@ -93,6 +266,7 @@ CalibrationFile ReadCalibration(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw InputError(file.string(), "", "calibration file not found");
   }
+  if (IsMiddleburyCalib(file)) return ReadMiddleburyCalib(file);
   cv::FileStorage fs;
   try {
     fs.open(file.string(), cv::FileStorage::READ);
@@ -115,6 +289,18 @@ CalibrationFile ReadCalibration(const std::filesystem::path& file) {
     cam.cx = k.at<double>(0, 2);
     cam.cy = k.at<double>(1, 2);
     out.rig.baseline = ReadNumber(fs, file, "baseline");
+    if (Has(fs, "P2")) {
+      // The right camera's principal point (calib.yml writes P2 beside K): doffs; the
+      // baseline must agree with it.
+      StereoRig from_p2;
+      ReadP2(ReadMatrix(fs, file, "P2", 3, 4), cam, file, from_p2);
+      if (std::abs(from_p2.baseline - out.rig.baseline) > 1e-6 * out.rig.baseline) {
+        throw InputError(file.string(), "P2",
+                         fmt::format("baseline {} m differs from 'baseline' {} m", from_p2.baseline,
+                                     out.rig.baseline));
+      }
+      out.rig.doffs = from_p2.doffs;
+    }
   } else if (Has(fs, "P1") && Has(fs, "P2") && !Has(fs, "M1")) {
     // stereoRectify output: P2(0,3) = -fx * B.
     const cv::Mat p1 = ReadMatrix(fs, file, "P1", 3, 4);
@@ -123,10 +309,7 @@ CalibrationFile ReadCalibration(const std::filesystem::path& file) {
     cam.fy = p1.at<double>(1, 1);
     cam.cx = p1.at<double>(0, 2);
     cam.cy = p1.at<double>(1, 2);
-    if (std::abs(p2.at<double>(1, 3)) > 1e-9 * std::abs(p2.at<double>(0, 3))) {
-      throw InputError(file.string(), "P2", "vertical stereo rigs are not supported");
-    }
-    out.rig.baseline = -p2.at<double>(0, 3) / p2.at<double>(0, 0);
+    ReadP2(p2, cam, file, out.rig);
   } else if (Has(fs, "M1") || Has(fs, "M2") || Has(fs, "R") || Has(fs, "T")) {
     out.rectified = false;
     out.M1 = ReadMatrix(fs, file, "M1", 3, 3);

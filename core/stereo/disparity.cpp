@@ -39,8 +39,8 @@ DisparitySearchRange DisparityRangeFor(const StereoRig& rig, const DisparityOpti
   if (!(fb > 0)) {
     throw InputError("calib", "baseline", fmt::format("fx * baseline must be > 0, got {}", fb));
   }
-  const double d_lo = fb / options.z_max;
-  const double d_hi = fb / options.z_min;
+  const double d_lo = rig.DisparityFromDepth(options.z_max);  // measured: doffs included
+  const double d_hi = rig.DisparityFromDepth(options.z_min);
   DisparitySearchRange range;
   range.min_disparity = static_cast<int>(std::floor(d_lo));
   range.num_disparities =

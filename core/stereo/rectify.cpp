@@ -78,6 +78,7 @@ StereoFrame RectifyPair(const cv::Mat& left, const cv::Mat& right, const Calibra
   cam.cy = p1.at<double>(1, 2);
   frame.rig.camera = cam;
   frame.rig.baseline = -p2.at<double>(0, 3) / p2.at<double>(0, 0);
+  frame.rig.doffs = p2.at<double>(0, 2) - cam.cx;  // 0 with CALIB_ZERO_DISPARITY
   if (!(frame.rig.baseline > 0) || !(cam.fx > 0)) {
     throw InputError(where, "T", "rectification gave no usable horizontal baseline");
   }

@@ -232,7 +232,7 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
         const cv::Vec3b bgr = bgr_row[u];
         colour += Eigen::Vector3d(lut[bgr[2]], lut[bgr[1]], lut[bgr[0]]);
         const float d = d_row[u];
-        if (std::isfinite(d) && d > 0) {
+        if (std::isfinite(d) && d + rig.doffs > 0) {  // a depth in front of the cameras
           px.push_back({static_cast<float>(u), static_cast<float>(v), d});
         }
       }
@@ -275,7 +275,7 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     if (inlier_fraction < options.min_inlier_fraction || inliers < 3) return false;
     centroid /= inliers;
     const double d_at = plane.At(centroid.x(), centroid.y());
-    if (!(d_at > 0)) return false;
+    if (!(d_at + rig.doffs > 0)) return false;  // in front of the cameras
 
     Texlet t;
     t.grid_row = row;
@@ -286,9 +286,9 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     t.disparity = d_at;
     t.valid_fraction = valid_fraction;
     t.position = rig.Triangulate(centroid.x(), centroid.y(), d_at);
-    // d = a (u - cx) + b (v - cy) + c0 on the 3D plane n.x + e = 0 gives
+    // d + doffs = a (u - cx) + b (v - cy) + c0 on the 3D plane n.x + e = 0 gives
     // n ~ (a, b fy / fx, c0 / fx).
-    const double c0 = plane.At(cam.cx, cam.cy);
+    const double c0 = plane.At(cam.cx, cam.cy) + rig.doffs;
     Eigen::Vector3d normal(plane.a, plane.b * cam.fy / cam.fx, c0 / cam.fx);
     if (!(normal.norm() > 0) || !normal.allFinite()) return false;
     normal.normalize();

@@ -266,6 +266,7 @@ class Tracer {
   RenderOptions options_;
   PinholeCamera camera_;
   float baseline_;
+  float doffs_;  // px: the right image's principal point is at cx + doffs
   EmbreeDevice device_;
   EmbreeScene rtc_scene_;
   std::vector<CamMesh> meshes_;  // indexed by Embree geometry id
@@ -280,6 +281,7 @@ Tracer::Tracer(const Scene& scene, const RenderOptions& options)
       options_(options),
       camera_(scene.rig.camera),
       baseline_(static_cast<float>(scene.rig.baseline)),
+      doffs_(static_cast<float>(scene.rig.doffs)),
       rtc_scene_(device_),
       pixel_strata_(options.samples_per_pixel),
       penumbra_strata_(kPenumbraRays) {
@@ -471,7 +473,8 @@ void Tracer::TraceSamples(int eye, int row, int first, int count, const std::uin
   const Eigen::Vector3f origin(eye == kRightEye ? baseline_ : 0.0f, 0.0f, 0.0f);
   const float inv_fx = static_cast<float>(1.0 / camera_.fx);
   const float inv_fy = static_cast<float>(1.0 / camera_.fy);
-  const float cx = static_cast<float>(camera_.cx), cy = static_cast<float>(camera_.cy);
+  const float cx = static_cast<float>(camera_.cx) + (eye == kRightEye ? doffs_ : 0.0f);
+  const float cy = static_cast<float>(camera_.cy);
 
   alignas(32) int valid[kLanes];
   RTCRayHit8 packet;

@@ -34,6 +34,32 @@ TEST(Camera, StereoDisparityIsFocalTimesBaselineOverDepth) {
   EXPECT_NEAR(h.x() / h.z(), rig.ProjectRight(p).x(), 1e-9);
 }
 
+// A right principal point 13.25 px to the right of the left one (doffs = cx_right - cx_left,
+// Middlebury's convention): measured disparity u_left - u_right = fx B / Z - doffs.
+TEST(Camera, RightPrincipalPointOffsetShiftsMeasuredDisparityByDoffs) {
+  StereoRig rig;
+  rig.doffs = 13.25;
+  const Eigen::Vector3d p(0.03, 0.02, 0.65);
+  const double fb_over_z = rig.camera.fx * rig.baseline / 0.65;
+  EXPECT_NEAR(rig.ProjectRight(p).x(), rig.camera.Project(p).x() - fb_over_z + 13.25, 1e-9);
+  const double d = rig.camera.Project(p).x() - rig.ProjectRight(p).x();
+  EXPECT_NEAR(d, fb_over_z - 13.25, 1e-9);
+  EXPECT_NEAR(rig.DisparityFromDepth(0.65), d, 1e-9);
+  EXPECT_NEAR(rig.DepthFromDisparity(d), 0.65, 1e-12);
+  const Eigen::Vector2d uv = rig.camera.Project(p);
+  EXPECT_LT((rig.Triangulate(uv.x(), uv.y(), d) - p).norm(), 1e-9);
+  // P2 carries the right principal point (stereoRectify without CALIB_ZERO_DISPARITY).
+  EXPECT_DOUBLE_EQ(rig.P2()(0, 2), rig.camera.cx + 13.25);
+  const Eigen::Vector3d h = rig.P2() * p.homogeneous();
+  EXPECT_NEAR(h.x() / h.z(), rig.ProjectRight(p).x(), 1e-9);
+  // The right camera: the left one with cx moved; its ray through the right pixel meets p.
+  const PinholeCamera right = rig.RightCamera();
+  EXPECT_DOUBLE_EQ(right.cx, rig.camera.cx + 13.25);
+  const Eigen::Vector2d ur = rig.ProjectRight(p);
+  const Eigen::Vector3d ray = right.RayZ1(ur.x(), ur.y()) * p.z();
+  EXPECT_LT((ray + Eigen::Vector3d(rig.baseline, 0, 0) - p).norm(), 1e-9);
+}
+
 TEST(Colour, SrgbRoundTripAndLabReferencePoints) {
   for (float c = 0; c <= 1.0f; c += 0.05f) EXPECT_NEAR(LinearToSrgb(SrgbToLinear(c)), c, 1e-5);
   EXPECT_NEAR(SrgbByteToLinearTable()[255], 1.0f, 1e-6);

@@ -134,6 +134,124 @@ TEST(Calibration, ReadsOpenCvStereoYamlAndNamesMissingFields) {
             std::string::npos);
 }
 
+// calib.yml keeps a right principal point that differs from the left one: P2's cx, read
+// back as doffs; K with a P2 that disagrees with it is rejected.
+TEST(Calibration, RightPrincipalPointSurvivesTheRoundTripAsDoffs) {
+  const fs::path dir = testing::ScratchDir();
+  StereoRig rig;
+  rig.camera = PinholeCamera{640, 480, 550, 551, 321.5, 239.25};
+  rig.baseline = 0.1;
+  rig.doffs = 17.75;
+  WriteCalibration(dir / "calib.yml", rig);
+  const CalibrationFile c = ReadCalibration(dir / "calib.yml");
+  EXPECT_EQ(c.rig.camera, rig.camera);
+  EXPECT_DOUBLE_EQ(c.rig.baseline, 0.1);
+  EXPECT_DOUBLE_EQ(c.rig.doffs, 17.75);
+  EXPECT_TRUE(c.rig.P2().isApprox(rig.P2(), 1e-12));
+}
+
+// stereoRectify's P1 and P2: P2's cx may differ from P1's (doffs); focal lengths and rows may
+// not (P2(0,0), P2(1,1), P2(1,2) against P1's), nor a vertical baseline.
+TEST(Calibration, P1AndP2WithTheirOwnPrincipalPointsAndDisagreeingOnesRejected) {
+  const fs::path dir = testing::ScratchDir();
+  auto write = [&](const char* name, const double(&p2)[12]) {
+    cv::FileStorage out((dir / name).string(), cv::FileStorage::WRITE);
+    const double p1[12] = {550, 0, 320, 0, 0, 550, 240, 0, 0, 0, 1, 0};
+    out << "image_width" << 640 << "image_height" << 480 << "P1" << cv::Mat(3, 4, CV_64F, (void*)p1)
+        << "P2" << cv::Mat(3, 4, CV_64F, (void*)p2);
+  };
+  write("doffs.yml", {550, 0, 334.5, -66, 0, 550, 240, 0, 0, 0, 1, 0});
+  const CalibrationFile c = ReadCalibration(dir / "doffs.yml");
+  EXPECT_DOUBLE_EQ(c.rig.camera.cx, 320);
+  EXPECT_DOUBLE_EQ(c.rig.doffs, 14.5);
+  EXPECT_DOUBLE_EQ(c.rig.baseline, 0.12);
+  const struct {
+    const char* file;
+    double p2[12];
+    const char* expected;
+  } bad[] = {
+      {"fx.yml", {560, 0, 320, -66, 0, 550, 240, 0, 0, 0, 1, 0}, ""},
+      {"fy.yml", {550, 0, 320, -66, 0, 549, 240, 0, 0, 0, 1, 0}, ""},
+      {"cy.yml", {550, 0, 320, -66, 0, 550, 243, 0, 0, 0, 1, 0}, ""},
+  };
+  for (const auto& b : bad) {
+    write(b.file, b.p2);
+    const std::string e = ErrorOf([&] { ReadCalibration(dir / b.file); });
+    EXPECT_NE(e.find(b.file + std::string(": P2")), std::string::npos) << b.file << ": " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  EXPECT_NE(ErrorOf([&] { ReadCalibration(dir / "fx.yml"); }).find("focal length"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadCalibration(dir / "cy.yml"); }).find("rows"), std::string::npos);
+  // K and baseline with a P2 whose focal length is not K's.
+  Write(dir / "k_p2.yml",
+        "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+        "K: [[550, 0, 320], [0, 550, 240], [0, 0, 1]]\nbaseline: 0.12\n"
+        "P2: [[555, 0, 320, -66], [0, 550, 240, 0], [0, 0, 1, 0]]\n");
+  EXPECT_NE(ErrorOf([&] { ReadCalibration(dir / "k_p2.yml"); }).find("k_p2.yml: P2"),
+            std::string::npos);
+}
+
+// Middlebury's calib.txt (2014 and later stereo datasets), read directly: cam0, cam1 as
+// [f 0 cx; 0 f cy; 0 0 1], doffs = cx1 - cx0 (px), baseline in mm, width, height, and the
+// dataset's ndisp, isint, vmin, vmax, dyavg, dymax (accepted, not used).
+TEST(Calibration, MiddleburyCalibTxtLoadsAndBadOnesNameTheirField) {
+  const fs::path dir = testing::ScratchDir();
+  const std::string cam0 = "cam0=[3997.684 0 1176.728; 0 3997.684 1011.728; 0 0 1]\n";
+  const std::string cam1 = "cam1=[3997.684 0 1307.839; 0 3997.684 1011.728; 0 0 1]\n";
+  const std::string rest =
+      "doffs=131.111\nbaseline=193.001\nwidth=2964\nheight=1988\nndisp=280\nisint=0\n"
+      "vmin=31\nvmax=257\ndyavg=0.918\ndymax=1.516\n";
+  Write(dir / "calib.txt", cam0 + cam1 + rest);
+  const CalibrationFile c = ReadCalibration(dir / "calib.txt");
+  ASSERT_TRUE(c.rectified);
+  EXPECT_EQ(c.rig.camera.width, 2964);
+  EXPECT_EQ(c.rig.camera.height, 1988);
+  EXPECT_DOUBLE_EQ(c.rig.camera.fx, 3997.684);
+  EXPECT_DOUBLE_EQ(c.rig.camera.fy, 3997.684);
+  EXPECT_DOUBLE_EQ(c.rig.camera.cx, 1176.728);
+  EXPECT_DOUBLE_EQ(c.rig.camera.cy, 1011.728);
+  EXPECT_NEAR(c.rig.doffs, 131.111, 1e-9);
+  EXPECT_NEAR(c.rig.baseline, 0.193001, 1e-12);
+  // Middlebury's depth formula: Z = baseline * f / (d + doffs), d the disparity of its maps.
+  EXPECT_NEAR(c.rig.DepthFromDisparity(200), 193.001 * 3997.684 / (200 + 131.111) / 1000, 1e-12);
+  // Windows line ends and blank lines are fine.
+  std::string crlf;
+  for (char ch : cam0 + "\n" + cam1 + rest)
+    crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+  Write(dir / "crlf.txt", crlf);
+  EXPECT_NEAR(ReadCalibration(dir / "crlf.txt").rig.doffs, 131.111, 1e-9);
+
+  const struct {
+    const char* file;
+    std::string text;
+    const char* field;
+  } bad[] = {
+      {"f.txt", cam0 + "cam1=[3990 0 1307.839; 0 3990 1011.728; 0 0 1]\n" + rest, "cam1"},
+      {"rows.txt", cam0 + "cam1=[3997.684 0 1307.839; 0 3997.684 1015; 0 0 1]\n" + rest, "cam1"},
+      {"doffs.txt", cam0 + cam1 + "doffs=120\nbaseline=193.001\nwidth=2964\nheight=1988\n",
+       "doffs"},
+      {"nobase.txt", cam0 + cam1 + "doffs=131.111\nwidth=2964\nheight=1988\n", "baseline"},
+      {"zerobase.txt", cam0 + cam1 + "doffs=131.111\nbaseline=0\nwidth=2964\nheight=1988\n",
+       "baseline"},
+      {"unknown.txt", cam0 + cam1 + rest + "focus=3\n", "focus"},
+      {"matrix.txt", "cam0=[3997.684 0 1176.728; 0 3997.684]\n" + cam1 + rest, "cam0"},
+      {"number.txt", cam0 + cam1 + "doffs=abc\nbaseline=193.001\nwidth=2964\nheight=1988\n",
+       "doffs"},
+      {"noequals.txt", cam0 + cam1 + rest + "just words\n", "line 13"},
+      {"width.txt", cam0 + cam1 + "doffs=131.111\nbaseline=193.001\nwidth=29.5\nheight=1988\n",
+       "width"},
+      {"twice.txt", cam0 + cam0 + cam1 + rest, "cam0"},
+  };
+  for (const auto& b : bad) {
+    Write(dir / b.file, b.text);
+    const std::string e = ErrorOf([&] { ReadCalibration(dir / b.file); });
+    EXPECT_NE(e.find(b.file + std::string(": ") + b.field), std::string::npos)
+        << b.file << ": " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
 TEST(Images, FloatTiffKeepsChannelOrderAndValues) {
   const fs::path dir = testing::ScratchDir();
   cv::Mat m(7, 5, CV_32FC3);
