@@ -27,7 +27,8 @@ void AddCommon(CLI::App* cmd, ecvgrasp::CommonArgs& common) {
 }
 
 int Fail(int code, const std::string& message) {
-  std::fprintf(stderr, "ecvgrasp: error: %s\n", message.c_str());
+  // One line whatever the message holds (a library's multi-line text, a quoted user string).
+  std::fprintf(stderr, "ecvgrasp: error: %s\n", ecvgrasp::OneLine(message).c_str());
   return code;
 }
 

@@ -3,15 +3,23 @@
 
 #include <fmt/format.h>
 #include <tiffio.h>
+#include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <memory>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/common/errors.h"
+#include "core/io/read_file.h"
 
 namespace ecvgrasp {
 namespace {
@@ -31,13 +39,251 @@ void QuietTiff() {
 }
 }  // namespace
 
-cv::Mat ReadColourImage(const std::filesystem::path& file, const std::string& field) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw InputError(field, file.string(), "image file not found");
+namespace {
+
+uint32_t Be16(const std::string& b, size_t i) {
+  return (static_cast<uint32_t>(static_cast<unsigned char>(b[i])) << 8) |
+         static_cast<unsigned char>(b[i + 1]);
+}
+uint32_t Be32(const std::string& b, size_t i) { return (Be16(b, i) << 16) | Be16(b, i + 2); }
+uint32_t Le16(const std::string& b, size_t i) {
+  return (static_cast<uint32_t>(static_cast<unsigned char>(b[i + 1])) << 8) |
+         static_cast<unsigned char>(b[i]);
+}
+uint32_t Le32(const std::string& b, size_t i) { return (Le16(b, i + 2) << 16) | Le16(b, i); }
+
+bool StartsWith(const std::string& b, const char* magic, size_t n) {
+  return b.size() >= n && b.compare(0, n, magic, n) == 0;
+}
+
+// Width and height as 64-bit values, or nullopt for a truncated or inconsistent header.
+struct RawSize {
+  const char* format;
+  std::optional<std::pair<int64_t, int64_t>> size;
+};
+
+RawSize PngSize(const std::string& b) {
+  if (b.size() < 24 || b.compare(12, 4, "IHDR") != 0) return {"PNG", std::nullopt};
+  return {"PNG", std::pair<int64_t, int64_t>(Be32(b, 16), Be32(b, 20))};
+}
+
+RawSize JpegSize(const std::string& b) {
+  size_t i = 2;
+  while (i + 4 <= b.size()) {
+    if (static_cast<unsigned char>(b[i]) != 0xFF) return {"JPEG", std::nullopt};
+    const auto marker = static_cast<unsigned char>(b[i + 1]);
+    if (marker == 0xFF) {  // fill byte
+      ++i;
+      continue;
+    }
+    if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) {
+      i += 2;  // markers without a length
+      continue;
+    }
+    if (marker == 0xD9 || marker == 0xDA) break;  // end of image or scan before any frame
+    const uint32_t length = Be16(b, i + 2);
+    const bool frame =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (frame) {
+      if (i + 9 > b.size()) break;
+      return {"JPEG", std::pair<int64_t, int64_t>(Be16(b, i + 7), Be16(b, i + 5))};
+    }
+    if (length < 2) break;
+    i += 2 + length;
   }
-  cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
-  if (image.empty()) throw InputError(field, file.string(), "cannot decode image");
+  return {"JPEG", std::nullopt};
+}
+
+RawSize BmpSize(const std::string& b) {
+  if (b.size() < 26) return {"BMP", std::nullopt};
+  if (Le32(b, 14) == 12) {  // OS/2 BITMAPCOREHEADER: 16-bit sizes
+    return {"BMP", std::pair<int64_t, int64_t>(Le16(b, 18), Le16(b, 20))};
+  }
+  // Signed 32-bit; a negative height means rows stored top-down.
+  const auto w = static_cast<int64_t>(static_cast<int32_t>(Le32(b, 18)));
+  const auto h = static_cast<int64_t>(static_cast<int32_t>(Le32(b, 22)));
+  return {"BMP", std::pair<int64_t, int64_t>(w, h < 0 ? -h : h)};
+}
+
+RawSize TiffSize(const std::string& b) {
+  const bool le = b[0] == 'I';
+  const auto u16 = [&](size_t i) { return le ? Le16(b, i) : Be16(b, i); };
+  const auto u32 = [&](size_t i) { return le ? Le32(b, i) : Be32(b, i); };
+  if (b.size() < 8 || u16(2) != 42) return {"TIFF", std::nullopt};  // 43 is BigTIFF: not read
+  const size_t ifd = u32(4);
+  if (ifd + 2 > b.size()) return {"TIFF", std::nullopt};
+  const uint32_t entries = u16(ifd);
+  int64_t width = -1, height = -1;
+  for (uint32_t e = 0; e < entries; ++e) {
+    const size_t at = ifd + 2 + 12 * static_cast<size_t>(e);
+    if (at + 12 > b.size()) return {"TIFF", std::nullopt};
+    const uint32_t tag = u16(at), type = u16(at + 2);
+    if (tag != 256 && tag != 257) continue;
+    int64_t value = -1;
+    if (type == 3)
+      value = u16(at + 8);  // SHORT
+    else if (type == 4)
+      value = u32(at + 8);  // LONG
+    (tag == 256 ? width : height) = value;
+  }
+  if (width < 0 || height < 0) return {"TIFF", std::nullopt};
+  return {"TIFF", std::pair<int64_t, int64_t>(width, height)};
+}
+
+RawSize PnmSize(const std::string& b) {
+  // "P6 <ws/comments> width <ws> height ..."
+  size_t i = 2;
+  int64_t values[2];
+  for (int64_t& v : values) {
+    while (i < b.size()) {
+      if (b[i] == '#') {
+        while (i < b.size() && b[i] != '\n' && b[i] != '\r') ++i;
+      } else if (std::isspace(static_cast<unsigned char>(b[i]))) {
+        ++i;
+      } else {
+        break;
+      }
+    }
+    if (i >= b.size() || !std::isdigit(static_cast<unsigned char>(b[i])))
+      return {"PNM", std::nullopt};
+    v = 0;
+    while (i < b.size() && std::isdigit(static_cast<unsigned char>(b[i]))) {
+      v = v * 10 + (b[i] - '0');
+      if (v > (int64_t{1} << 40)) return {"PNM", std::nullopt};
+      ++i;
+    }
+  }
+  return {"PNM", std::pair<int64_t, int64_t>(values[0], values[1])};
+}
+
+// libpng, libjpeg and OpenCV itself print their complaints about damaged files on stderr. While
+// an image is decoded, fd 2 points at a temporary file; what was written there is handed back
+// for the error message. Decoding is serialised: fd 2 is process-wide.
+class StderrCapture {
+ public:
+  StderrCapture() : lock_(Mutex()) {
+    std::fflush(stderr);
+    std::cerr.flush();
+    file_ = std::tmpfile();
+    if (file_ == nullptr) return;
+    saved_ = ::dup(2);
+    if (saved_ < 0 || ::dup2(::fileno(file_), 2) < 0) Restore();
+  }
+  ~StderrCapture() {
+    Restore();
+    if (file_ != nullptr) std::fclose(file_);
+  }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+  // The first line written since construction (at most 200 characters), trimmed.
+  std::string FirstLine() {
+    if (file_ == nullptr) return "";
+    std::fflush(stderr);
+    std::cerr.flush();
+    std::string text(200, '\0');
+    const ssize_t n = ::pread(::fileno(file_), text.data(), text.size(), 0);
+    text.resize(n > 0 ? static_cast<size_t>(n) : 0);
+    text = text.substr(0, text.find_first_of("\r\n"));
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+    return text;
+  }
+
+ private:
+  static std::mutex& Mutex() {
+    static std::mutex m;
+    return m;
+  }
+  void Restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    std::cerr.flush();
+    ::dup2(saved_, 2);
+    ::close(saved_);
+    saved_ = -1;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::FILE* file_ = nullptr;
+  int saved_ = -1;
+};
+
+}  // namespace
+
+ImageHeader ReadImageHeader(const std::string& bytes, const std::string& where,
+                            const std::string& field, const std::string& name) {
+  const std::string quoted = name.empty() ? "image" : "image '" + name + "'";
+  if (bytes.empty()) throw InputError(where, field, quoted + " is empty (0 bytes)");
+  RawSize raw{nullptr, std::nullopt};
+  if (StartsWith(bytes, "\x89PNG\r\n\x1a\n", 8)) {
+    raw = PngSize(bytes);
+  } else if (StartsWith(bytes, "\xff\xd8", 2)) {
+    raw = JpegSize(bytes);
+  } else if (StartsWith(bytes, "BM", 2)) {
+    raw = BmpSize(bytes);
+  } else if (StartsWith(bytes, "II*\0", 4) || StartsWith(bytes, "MM\0*", 4)) {
+    raw = TiffSize(bytes);
+  } else if (bytes.size() >= 3 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '6' &&
+             std::isspace(static_cast<unsigned char>(bytes[2]))) {
+    raw = PnmSize(bytes);
+  } else {
+    throw InputError(where, field,
+                     quoted + " is not an image in a supported format (PNG, JPEG, BMP, TIFF, PNM)");
+  }
+  if (!raw.size) {
+    throw InputError(where, field, fmt::format("{} has a damaged {} header", quoted, raw.format));
+  }
+  const auto [w, h] = *raw.size;
+  if (w <= 0 || h <= 0) {
+    throw InputError(where, field, fmt::format("{} has zero size ({} x {})", quoted, w, h));
+  }
+  if (w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels) {
+    throw InputError(where, field,
+                     fmt::format("{} is {} x {} px, more than {} pixels or {} px per side", quoted,
+                                 w, h, kMaxImagePixels, kMaxImageSide));
+  }
+  return {raw.format, static_cast<int>(w), static_cast<int>(h)};
+}
+
+cv::Mat DecodeImage(const std::string& bytes, int imread_flags, const std::string& where,
+                    const std::string& field, const std::string& name) {
+  const ImageHeader header = ReadImageHeader(bytes, where, field, name);
+  const std::string quoted = name.empty() ? "image" : "image '" + name + "'";
+  cv::Mat image;
+  std::string complaint;
+  {
+    StderrCapture capture;
+    try {
+      const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U,
+                           const_cast<char*>(bytes.data()));
+      image = cv::imdecode(buffer, imread_flags);
+    } catch (const cv::Exception& e) {
+      complaint = e.what();
+      image.release();
+    }
+    if (image.empty() && complaint.empty()) complaint = capture.FirstLine();
+  }
+  if (image.empty()) {
+    throw InputError(where, field,
+                     fmt::format("{} cannot be decoded as {}{}", quoted, header.format,
+                                 complaint.empty() ? "" : " (" + complaint + ")"));
+  }
+  if (image.cols != header.width || image.rows != header.height) {
+    throw InputError(where, field,
+                     fmt::format("{} decodes to {} x {} px, its header says {} x {}", quoted,
+                                 image.cols, image.rows, header.width, header.height));
+  }
+  return image;
+}
+
+cv::Mat ReadImageFile(const std::filesystem::path& file, int imread_flags, const std::string& where,
+                      const std::string& field) {
+  const std::string bytes = ReadFileBytes(file, kMaxImageFileBytes, where, field);
+  return DecodeImage(bytes, imread_flags, where, field, file.string());
+}
+
+cv::Mat ReadColourImage(const std::filesystem::path& file, const std::string& field) {
+  const std::string bytes = ReadFileBytes(file, kMaxImageFileBytes, field, file.string());
+  cv::Mat image = DecodeImage(bytes, cv::IMREAD_COLOR, field, file.string(), "");
   if (image.cols < 16 || image.rows < 16) {
     throw InputError(field, file.string(),
                      fmt::format("image too small ({}x{})", image.cols, image.rows));
@@ -92,6 +338,14 @@ void WriteFloatTiff(const std::filesystem::path& file, const cv::Mat& image) {
 
 cv::Mat ReadFloatTiff(const std::filesystem::path& file) {
   QuietTiff();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError(file.string(), "", "file not found or not a regular file");
+  }
+  if (std::filesystem::file_size(file, ec) > kMaxImageFileBytes) {
+    throw InputError(file.string(), "",
+                     fmt::format("file is larger than {}", ByteSize(kMaxImageFileBytes)));
+  }
   TiffPtr tif(TIFFOpen(file.string().c_str(), "r"));
   if (!tif) throw InputError(file.string(), "", "cannot open TIFF");
   uint32_t w = 0, h = 0;
@@ -101,8 +355,22 @@ cv::Mat ReadFloatTiff(const std::filesystem::path& file) {
   TIFFGetFieldDefaulted(tif.get(), TIFFTAG_SAMPLESPERPIXEL, &spp);
   TIFFGetFieldDefaulted(tif.get(), TIFFTAG_BITSPERSAMPLE, &bps);
   TIFFGetFieldDefaulted(tif.get(), TIFFTAG_SAMPLEFORMAT, &fmt_);
-  if (bps != 32 || fmt_ != SAMPLEFORMAT_IEEEFP || (spp != 1 && spp != 3) || w == 0 || h == 0) {
-    throw InputError(file.string(), "", "expected a 32-bit float TIFF with 1 or 3 channels");
+  uint16_t planar = PLANARCONFIG_CONTIG;
+  TIFFGetFieldDefaulted(tif.get(), TIFFTAG_PLANARCONFIG, &planar);
+  if (bps != 32 || fmt_ != SAMPLEFORMAT_IEEEFP || (spp != 1 && spp != 3) || w == 0 || h == 0 ||
+      planar != PLANARCONFIG_CONTIG || TIFFIsTiled(tif.get())) {
+    throw InputError(file.string(), "",
+                     "expected a 32-bit float TIFF with 1 or 3 interleaved channels in strips");
+  }
+  if (w > static_cast<uint32_t>(kMaxImageSide) || h > static_cast<uint32_t>(kMaxImageSide) ||
+      static_cast<long long>(w) * h > kMaxImagePixels) {
+    throw InputError(file.string(), "",
+                     fmt::format("{} x {} px is more than {} pixels or {} px per side", w, h,
+                                 kMaxImagePixels, kMaxImageSide));
+  }
+  // TIFFReadScanline writes one scanline into each row: it must be exactly a row.
+  if (TIFFScanlineSize64(tif.get()) != static_cast<tmsize_t>(w) * spp * 4) {
+    throw InputError(file.string(), "", "TIFF scanline size does not match its width");
   }
   cv::Mat image(static_cast<int>(h), static_cast<int>(w), CV_32FC(spp));
   for (uint32_t r = 0; r < h; ++r) {

@@ -7,24 +7,17 @@
 #include <sstream>
 
 #include "core/common/errors.h"
+#include "core/io/read_file.h"
 
 namespace ecvgrasp {
 
-nlohmann::json ReadJsonFile(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw InputError(file.string(), "", "file not found or not a regular file");
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", "cannot open for reading");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+nlohmann::json ReadJsonFile(const std::filesystem::path& file, size_t max_bytes) {
+  const std::string text = ReadFileBytes(file, max_bytes);
   try {
-    return nlohmann::json::parse(buffer.str());
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is the 1-based offset of the offending character; give the line and column an
     // editor shows, and nlohmann's "unexpected ...; expected ..." detail.
-    const std::string text = buffer.str();
     const size_t upto = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
     const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(upto), '\n');
     const size_t line_start = upto == 0 ? 0 : text.rfind('\n', upto - 1);

@@ -7,9 +7,14 @@
 
 namespace ecvgrasp {
 
+// Files above this size are refused before parsing (a parsed number array takes about 16x its
+// text in memory). Readers of small formats (scenes, models) pass a lower limit.
+inline constexpr size_t kMaxJsonFileBytes = size_t{256} << 20;
+
 // Reads and parses a JSON file; throws InputError naming the file (and the parse position) on
-// a missing/unreadable file or malformed JSON.
-nlohmann::json ReadJsonFile(const std::filesystem::path& file);
+// a missing/unreadable/too large file or malformed JSON.
+nlohmann::json ReadJsonFile(const std::filesystem::path& file,
+                            size_t max_bytes = kMaxJsonFileBytes);
 
 // Writes JSON with 1-space indentation and a trailing newline; numbers are written by
 // nlohmann's shortest round-trip form, so equal inputs give byte-identical files.

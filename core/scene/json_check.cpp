@@ -6,12 +6,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/common/errors.h"
 #include "core/geometry/colour.h"
 #include "core/io/json_file.h"
+#include "core/io/read_file.h"
 
 namespace ecvgrasp::internal {
 namespace {
@@ -99,17 +98,20 @@ std::string JsonTypeName(const Json& j) {
 
 }  // namespace
 
-Json ReadCheckedJsonFile(const std::filesystem::path& file) {
+Json ReadCheckedJsonFile(const std::filesystem::path& file, size_t max_bytes) {
   try {
-    return ReadJsonFile(file);
+    return ReadJsonFile(file, max_bytes);
   } catch (const InputError& e) {
     if (!e.field().empty() || !std::filesystem::is_regular_file(file)) throw;
     // A syntax error (a NaN literal, a missing comma): say where in the document it is.
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
+    std::string text;
+    try {
+      text = ReadFileBytes(file, max_bytes);
+    } catch (const InputError&) {
+      throw e;  // too large, unreadable: the first error says so
+    }
     PathTracker tracker;
-    Json::sax_parse(buffer.str(), &tracker);
+    Json::sax_parse(text, &tracker);
     if (!tracker.failed || tracker.error_path.empty()) throw;
     std::string what = e.what();
     const std::string prefix = e.where() + ": ";
@@ -117,10 +119,7 @@ Json ReadCheckedJsonFile(const std::filesystem::path& file) {
     throw InputError(e.where(), tracker.error_path, what);
   } catch (const nlohmann::json::out_of_range&) {
     // Only number overflow reaches here (ReadJsonFile maps syntax errors itself): find where.
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    const std::string text = ReadFileBytes(file, max_bytes);
     PathTracker tracker;
     Json::sax_parse(text, &tracker);
     const size_t upto = std::min(tracker.error_position, text.size());
@@ -205,9 +204,11 @@ double JsonNode::NonNegative() const {
   return v;
 }
 
-double JsonNode::InRange(double lo, double hi) const {
+double JsonNode::InRange(double lo, double hi, const char* unit) const {
   const double v = Number();
-  if (!(v >= lo && v <= hi)) Fail(fmt::format("must be in [{}, {}], got {}", lo, hi, v));
+  if (!(v >= lo && v <= hi)) {
+    Fail(fmt::format("must be in [{}, {}]{}{}, got {}", lo, hi, *unit ? " " : "", unit, v));
+  }
   return v;
 }
 
@@ -238,6 +239,12 @@ Eigen::Vector2d JsonNode::Vector2() const {
 Eigen::Vector3d JsonNode::Vector3() const {
   const std::vector<JsonNode> items = Items(3, 3);
   return {items[0].Number(), items[1].Number(), items[2].Number()};
+}
+
+Eigen::Vector3d JsonNode::Vector3InRange(double lo, double hi, const char* unit) const {
+  const std::vector<JsonNode> items = Items(3, 3);
+  return {items[0].InRange(lo, hi, unit), items[1].InRange(lo, hi, unit),
+          items[2].InRange(lo, hi, unit)};
 }
 
 Eigen::Vector3f JsonNode::Colour() const {

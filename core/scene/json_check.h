@@ -12,12 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "core/io/json_file.h"
+
 namespace ecvgrasp::internal {
 
-// Reads a JSON file like ReadJsonFile, and also turns number overflow (1e999, which JSON
-// parsers cannot represent) into an InputError naming the JSON path and the line; syntax
-// errors (a NaN literal) name the JSON path where parsing stopped as well.
-nlohmann::json ReadCheckedJsonFile(const std::filesystem::path& file);
+// Reads a JSON file like ReadJsonFile (at most max_bytes), and also turns number overflow
+// (1e999, which JSON parsers cannot represent) into an InputError naming the JSON path and the
+// line; syntax errors (a NaN literal) name the JSON path where parsing stopped as well.
+nlohmann::json ReadCheckedJsonFile(const std::filesystem::path& file,
+                                   size_t max_bytes = kMaxJsonFileBytes);
 
 // A JSON value together with the file it came from and its path inside that file.
 class JsonNode {
@@ -46,13 +49,16 @@ class JsonNode {
   double Number() const;
   double Positive() const;     // > 0
   double NonNegative() const;  // >= 0
-  double InRange(double lo, double hi) const;
+  // [lo, hi]; `unit` (e.g. "m") is named in the message.
+  double InRange(double lo, double hi, const char* unit = "") const;
   int Integer(long long lo, long long hi) const;
   bool Bool() const;
   std::string String() const;
   // Fixed-size numeric arrays.
   Eigen::Vector2d Vector2() const;
   Eigen::Vector3d Vector3() const;
+  // Each component in [lo, hi]; a bad one is named by its index (position[2]).
+  Eigen::Vector3d Vector3InRange(double lo, double hi, const char* unit = "") const;
   // sRGB colour as "#rrggbb", returned as linear RGB in [0,1].
   Eigen::Vector3f Colour() const;
 

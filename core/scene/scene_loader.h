@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/scene/scene.h"
+#include "core/scene/scene_limits.h"
 
 namespace ecvgrasp {
 

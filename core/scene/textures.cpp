@@ -14,6 +14,8 @@
 #include "core/common/errors.h"
 #include "core/common/units.h"
 #include "core/geometry/colour.h"
+#include "core/io/image_io.h"
+#include "core/io/read_file.h"
 
 namespace ecvgrasp {
 namespace {
@@ -49,8 +51,11 @@ float HashUnit(uint32_t seed, int r, int c) {
 // (cheaper, where the noise is seen directly). Anisotropic cells give grain-like streaks.
 cv::Mat ValueNoise(cv::Size size, double cell_x, double cell_y, std::mt19937& rng,
                    int interpolation = cv::INTER_CUBIC) {
-  cell_x = std::max(cell_x, 1.0);
-  cell_y = std::max(cell_y, 1.0);
+  // A cell larger than the texture looks the same as one as large as the texture (a smooth
+  // ramp), but the upsampled lattice below would grow with it: capped at the texture's side it
+  // stays within 4 x 4 times the texture's area.
+  cell_x = std::clamp(cell_x, 1.0, std::max(1.0, static_cast<double>(size.width)));
+  cell_y = std::clamp(cell_y, 1.0, std::max(1.0, static_cast<double>(size.height)));
   const int gw = static_cast<int>(std::ceil(size.width / cell_x)) + 3;
   const int gh = static_cast<int>(std::ceil(size.height / cell_y)) + 3;
   cv::Mat lattice(gh, gw, CV_32F);
@@ -110,6 +115,12 @@ cv::Mat BakeLabel(const TextureSpec& spec, cv::Size size, double tpm) {
   while (y < h) {
     const double font = fonts_mm[UniformInt(rng, 0, 8)] * 1e-3 * tpm;  // glyph height, texels
     if (Uniform(rng, 0, 1) < 0.08) {                                   // blank line
+      y += font * 1.45;
+      continue;
+    }
+    // Glyphs under 2 texels high are a blur at this density; on a large part (several metres)
+    // drawing them would take millions of sub-texel rectangles per row.
+    if (font < 2.0) {
       y += font * 1.45;
       continue;
     }
@@ -343,22 +354,30 @@ cv::Mat LinearRgbFromBgr8(const cv::Mat& bgr) {
 }
 
 cv::Mat ReadTextureImage(const std::filesystem::path& file, const std::string& where,
-                         const std::string& field) {
+                         const std::string& field, long long* texels_left) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw InputError(where, field, fmt::format("image file '{}' not found", file.string()));
   }
-  if (std::filesystem::file_size(file, ec) == 0) {
-    throw InputError(where, field,
-                     fmt::format("image file '{}' is empty (0 bytes)", file.string()));
+  const std::string bytes = ReadFileBytes(file, kMaxImageFileBytes, where, field);
+  return DecodeTextureImage(bytes, where, field, file.string(), texels_left);
+}
+
+cv::Mat DecodeTextureImage(const std::string& bytes, const std::string& where,
+                           const std::string& field, const std::string& name,
+                           long long* texels_left) {
+  const ImageHeader header = ReadImageHeader(bytes, where, field, name);
+  const long long pixels = static_cast<long long>(header.width) * header.height;
+  if (texels_left != nullptr) {
+    if (pixels > *texels_left) {
+      throw InputError(where, field,
+                       fmt::format("image '{}' ({} x {} px) does not fit in what is left of the "
+                                   "scene's texture budget ({} texels)",
+                                   name, header.width, header.height, std::max(0LL, *texels_left)));
+    }
+    *texels_left -= pixels;
   }
-  const cv::Mat bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
-  if (bgr.empty() || bgr.cols == 0 || bgr.rows == 0) {
-    throw InputError(
-        where, field,
-        fmt::format("image file '{}' cannot be decoded or has zero size", file.string()));
-  }
-  return LinearRgbFromBgr8(bgr);
+  return LinearRgbFromBgr8(DecodeImage(bytes, cv::IMREAD_COLOR, where, field, name));
 }
 
 }  // namespace ecvgrasp

@@ -51,9 +51,15 @@ cv::Mat BakeTexture(const TextureSpec& spec, const Eigen::Vector2d& size_m, doub
 // 8-bit sRGB BGR(A) image to linear RGB CV_32FC3.
 cv::Mat LinearRgbFromBgr8(const cv::Mat& bgr);
 
-// Reads a PNG/JPG (any format OpenCV decodes) as a linear-RGB texture; throws
-// InputError(where, field, ...) naming `file` when it is missing, empty or corrupt.
+// Reads an image file (PNG, JPEG, BMP, TIFF or PNM; core/io/image_io.h) as a linear-RGB
+// texture; throws InputError(where, field, ...) naming `file` when it is missing, empty, corrupt
+// or too large. When `texels_left` is given, the image's pixels are taken from it before
+// anything is decoded, and an image that does not fit is an InputError.
 cv::Mat ReadTextureImage(const std::filesystem::path& file, const std::string& where,
-                         const std::string& field);
+                         const std::string& field, long long* texels_left = nullptr);
+// The same for image file bytes held in memory (textures embedded in glTF), `name` for messages.
+cv::Mat DecodeTextureImage(const std::string& bytes, const std::string& where,
+                           const std::string& field, const std::string& name,
+                           long long* texels_left = nullptr);
 
 }  // namespace ecvgrasp

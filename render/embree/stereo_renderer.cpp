@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/embree/stereo_renderer.h"
 
+#include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -16,6 +17,7 @@
 
 #include "core/common/errors.h"
 #include "core/geometry/colour.h"
+#include "core/scene/scene_limits.h"
 #include "render/embree/embree_handles.h"
 #include "render/embree/sampling.h"
 
@@ -91,6 +93,76 @@ void ThrowMeshError(const Scene& scene, const std::string& field, const std::str
   throw InputError(scene.file.empty() ? std::string("scene") : scene.file.string(), field, what);
 }
 
+// Every ray origin and direction handed to Embree stays within this many metres (or units of
+// direction) per component. Embree asserts on rays beyond 1.8e18 (FLT_LARGE) and aborts the
+// process; the scene loader's bounds (100 m) keep real scenes far inside, and these checks make
+// a Scene built any other way fail with an error instead.
+constexpr double kMaxRayComponent = 1e6;
+
+bool Bounded(const Eigen::Vector3d& v) {
+  return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxRayComponent;
+}
+
+// What the ray set-up reads from the scene besides the meshes: camera, rig, lights, ambient.
+void CheckDrawable(const Scene& scene) {
+  if (!scene.rig.world_from_cam) {
+    ThrowMeshError(scene, "camera", "rendering needs the camera pose (world_from_cam)");
+  }
+  const PinholeCamera& cam = scene.rig.camera;
+  if (cam.width <= 0 || cam.height <= 0 || !(cam.fx > 0) || !(cam.fy > 0)) {
+    ThrowMeshError(scene, "camera", "image size and focal lengths must be positive");
+  }
+  if (static_cast<long long>(cam.width) * cam.height > SceneLimits::kMaxImagePixels) {
+    ThrowMeshError(scene, "camera",
+                   fmt::format("{} x {} px is more than {} pixels", cam.width, cam.height,
+                               SceneLimits::kMaxImagePixels));
+  }
+  // Directions through the image's corners (one pixel beyond, for sub-pixel jitter).
+  for (const double u : {-1.0, static_cast<double>(cam.width)}) {
+    for (const double v : {-1.0, static_cast<double>(cam.height)}) {
+      if (!Bounded(cam.RayZ1(u, v))) {
+        ThrowMeshError(scene, "camera",
+                       "focal lengths and principal point give no finite viewing rays");
+      }
+    }
+  }
+  const Eigen::Isometry3d& world_from_cam = *scene.rig.world_from_cam;
+  const Eigen::Matrix3d r = world_from_cam.linear();
+  if (!world_from_cam.matrix().allFinite() || !Bounded(world_from_cam.translation()) ||
+      !(r.transpose() * r - Eigen::Matrix3d::Identity()).isZero(1e-6)) {
+    ThrowMeshError(scene, "camera",
+                   "world_from_cam is not a finite rigid transform within 1e6 m of the origin");
+  }
+  if (!std::isfinite(scene.rig.baseline) || !(scene.rig.baseline > 0) ||
+      scene.rig.baseline > kMaxRayComponent) {
+    ThrowMeshError(scene, "camera/baseline", "must be a finite length > 0");
+  }
+  if (!std::isfinite(scene.ambient) || scene.ambient < 0 || !scene.background.allFinite()) {
+    ThrowMeshError(scene, "ambient", "ambient and background must be finite and >= 0");
+  }
+  const Eigen::Isometry3d cam_from_world = world_from_cam.inverse();
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& light = scene.lights[i];
+    const std::string field = "lights/" + std::to_string(i);
+    if (!std::isfinite(light.intensity) || light.intensity < 0) {
+      ThrowMeshError(scene, field + "/intensity", "must be finite and >= 0");
+    }
+    if (light.type == Light::Type::kPoint) {
+      if (!Bounded(cam_from_world * light.position)) {
+        ThrowMeshError(scene, field + "/position", "must be finite, within 1e6 m of the camera");
+      }
+      if (!std::isfinite(light.radius) || light.radius > kMaxRayComponent) {
+        ThrowMeshError(scene, field + "/radius", "must be a finite length");
+      }
+    } else {
+      const double largest = light.direction.cwiseAbs().maxCoeff();
+      if (!light.direction.allFinite() || !(largest > 0)) {
+        ThrowMeshError(scene, field + "/direction", "must be finite and non-zero");
+      }
+    }
+  }
+}
+
 // Transforms one MeshPart into the left camera frame, validating what would otherwise read
 // out of bounds.
 CamMesh ToCameraFrame(const Scene& scene, const MeshPart& part,
@@ -115,6 +187,17 @@ CamMesh ToCameraFrame(const Scene& scene, const MeshPart& part,
       ThrowMeshError(scene, field + "/triangles", "vertex index out of range");
     }
   }
+  // Non-finite attributes would turn into NaN shading (and float-to-int casts of NaN).
+  const auto all_finite = [](const auto& values) {
+    return std::all_of(values.begin(), values.end(), [](const auto& x) { return x.allFinite(); });
+  };
+  if (!all_finite(mesh.normals)) ThrowMeshError(scene, field + "/normals", "not finite");
+  if (!all_finite(mesh.uvs)) ThrowMeshError(scene, field + "/uvs", "not finite");
+  if (!all_finite(mesh.colours)) ThrowMeshError(scene, field + "/colours", "not finite");
+  if (!part.material.albedo.allFinite() || !std::isfinite(part.material.specular) ||
+      !std::isfinite(part.material.shininess)) {
+    ThrowMeshError(scene, field + "/material", "albedo, specular and shininess must be finite");
+  }
   const std::shared_ptr<const cv::Mat>& texture = part.material.texture;
   if (texture && !texture->empty() && texture->type() != CV_32FC3) {
     ThrowMeshError(scene, field + "/material/texture", "texture must be CV_32FC3 linear RGB");
@@ -128,7 +211,12 @@ CamMesh ToCameraFrame(const Scene& scene, const MeshPart& part,
   const Eigen::Matrix3d rotation = cam_from_part.linear();
   out.vertices.reserve(mesh.vertices.size());
   for (const Eigen::Vector3f& v : mesh.vertices) {
-    out.vertices.push_back((cam_from_part * v.cast<double>()).cast<float>());
+    const Eigen::Vector3d v_in_cam = cam_from_part * v.cast<double>();
+    // Shadow rays start at surface points: vertices bound them.
+    if (!Bounded(v_in_cam)) {
+      ThrowMeshError(scene, field + "/vertices", "not finite or beyond 1e6 m of the camera");
+    }
+    out.vertices.push_back(v_in_cam.cast<float>());
   }
   out.normals.reserve(mesh.normals.size());
   for (const Eigen::Vector3f& nv : mesh.normals) {
@@ -285,12 +373,7 @@ Tracer::Tracer(const Scene& scene, const RenderOptions& options)
       rtc_scene_(device_),
       pixel_strata_(options.samples_per_pixel),
       penumbra_strata_(kPenumbraRays) {
-  if (!scene.rig.world_from_cam) {
-    ThrowMeshError(scene, "camera", "rendering needs the camera pose (world_from_cam)");
-  }
-  if (camera_.width <= 0 || camera_.height <= 0 || !(camera_.fx > 0) || !(camera_.fy > 0)) {
-    ThrowMeshError(scene, "camera", "image size and focal lengths must be positive");
-  }
+  CheckDrawable(scene);
   const Eigen::Isometry3d cam_from_world = scene.rig.world_from_cam->inverse();
 
   std::vector<CamMesh> meshes;
@@ -327,7 +410,7 @@ Tracer::Tracer(const Scene& scene, const RenderOptions& options)
       l.position = (cam_from_world * light.position).cast<float>();
     } else {
       const Eigen::Vector3d d = cam_from_world.linear() * light.direction;
-      l.to_light = (-d.normalized()).cast<float>();
+      l.to_light = (-(d / d.cwiseAbs().maxCoeff()).normalized()).cast<float>();
     }
     lights_.push_back(l);
   }
@@ -382,7 +465,9 @@ Eigen::Vector3f Tracer::LightContribution(const SurfacePoint& sp, const Eigen::V
   float irradiance;
   if (light.is_point) {
     const Eigen::Vector3f delta = light.position - sp.position;
-    const float inv_dist = 1.0f / delta.norm();
+    const float dist = delta.norm();
+    if (!(dist > 1e-6f)) return Eigen::Vector3f::Zero();  // the light sits on the surface
+    const float inv_dist = 1.0f / dist;
     to_light = delta * inv_dist;
     irradiance = light.intensity * inv_dist * inv_dist;  // 1/r^2 relative to 1 m
   } else {
@@ -654,8 +739,9 @@ void Tracer::RenderRow(int row, StereoFrame& frame) const {
       }
       // RGB -> OpenCV's BGR order.
       for (int ch = 0; ch < 3; ++ch) {
-        // Round half up; clamped first, so truncation of a non-negative value is exact.
-        out[col][2 - ch] = static_cast<unsigned char>(std::clamp(level[ch], 0.0f, 255.0f) + 0.5f);
+        // Round half up; clamped first (NaN to 0), so truncation of a non-negative value is exact.
+        const float clamped = level[ch] > 0.0f ? std::min(level[ch], 255.0f) : 0.0f;
+        out[col][2 - ch] = static_cast<unsigned char>(clamped + 0.5f);
       }
     }
   }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -614,6 +615,78 @@ TEST(RenderInputErrors, BadOptionsAndBrokenScenesThrowInputError) {
   Scene bad_normals = good;
   bad_normals.table.part.mesh.normals.pop_back();
   EXPECT_THROW(RenderStereo(bad_normals, RenderOptions{}), InputError);
+}
+
+// Values no loader would accept, in a Scene built in code: each is an InputError naming the
+// field before any ray reaches Embree (which asserts on rays beyond 1.8e18 and aborts).
+TEST(RenderInputErrors, NonFiniteAndFarValuesNeverReachEmbree) {
+  Material plain;
+  Scene good = MakeTableScene(MakeRig(32, 24, {0, -0.6, 0.5}, {0, 0, 0}), plain);
+  AddObject(good, "box", MakeBox({0.1, 0.1, 0.1}), plain, Eigen::Isometry3d::Identity());
+  good.lights.at(0).radius = 0.02;
+  const auto field_of = [](const Scene& s) -> std::string {
+    try {
+      RenderStereo(s, RenderOptions{});
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return "(rendered)";
+  };
+  EXPECT_EQ(field_of(good), "(rendered)");
+
+  Scene far_light = good;
+  far_light.lights[0].position.z() = -9223372036854775808.0;
+  EXPECT_EQ(field_of(far_light), "lights/0/position");
+  Scene nan_light = good;
+  nan_light.lights[0].position.x() = std::nan("");
+  EXPECT_EQ(field_of(nan_light), "lights/0/position");
+  Scene inf_radius = good;
+  inf_radius.lights[0].radius = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(field_of(inf_radius), "lights/0/radius");
+  Scene zero_direction = good;
+  zero_direction.lights[0].type = Light::Type::kDirectional;
+  zero_direction.lights[0].direction.setZero();
+  EXPECT_EQ(field_of(zero_direction), "lights/0/direction");
+  Scene nan_intensity = good;
+  nan_intensity.lights[0].intensity = std::nan("");
+  EXPECT_EQ(field_of(nan_intensity), "lights/0/intensity");
+
+  Scene far_camera = good;
+  far_camera.rig.world_from_cam->translation().z() = -9223372036854775808.0;
+  EXPECT_EQ(field_of(far_camera), "camera");
+  Scene not_rigid = good;
+  not_rigid.rig.world_from_cam->linear() *= 2.0;
+  EXPECT_EQ(field_of(not_rigid), "camera");
+  Scene tiny_focal = good;
+  tiny_focal.rig.camera.fx = 1e-30;
+  EXPECT_EQ(field_of(tiny_focal), "camera");
+  Scene nan_centre = good;
+  nan_centre.rig.camera.cy = std::nan("");
+  EXPECT_EQ(field_of(nan_centre), "camera");
+  Scene huge_image = good;
+  huge_image.rig.camera.width = huge_image.rig.camera.height = 100000;
+  EXPECT_EQ(field_of(huge_image), "camera");
+  Scene nan_baseline = good;
+  nan_baseline.rig.baseline = std::nan("");
+  EXPECT_EQ(field_of(nan_baseline), "camera/baseline");
+
+  Scene far_vertex = good;
+  far_vertex.objects[0].parts[0].mesh.vertices[0].x() = 1e30f;
+  EXPECT_EQ(field_of(far_vertex), "objects/0/parts/0/vertices");
+  Scene far_object = good;
+  far_object.objects[0].world_from_object.translation().y() = 1e20;
+  EXPECT_EQ(field_of(far_object), "objects/0/parts/0/vertices");
+  Scene nan_normal = good;
+  nan_normal.objects[0].parts[0].mesh.normals[2].y() = std::nanf("");
+  EXPECT_EQ(field_of(nan_normal), "objects/0/parts/0/normals");
+  Scene inf_uv = good;
+  inf_uv.objects[0].parts[0].mesh.uvs.assign(
+      inf_uv.objects[0].parts[0].mesh.vertices.size(),
+      Eigen::Vector2f(std::numeric_limits<float>::infinity(), 0));
+  EXPECT_EQ(field_of(inf_uv), "objects/0/parts/0/uvs");
+  Scene nan_ambient = good;
+  nan_ambient.ambient = std::nan("");
+  EXPECT_EQ(field_of(nan_ambient), "ambient");
 }
 
 }  // namespace
