@@ -209,10 +209,16 @@ TEST(Trial, TheSameTrialTwiceGivesIdenticalResultsAndFrames) {
   EXPECT_GT(a.frames.frames.size(), 10u);
 }
 
+// The scene loader refuses such masses (scenes/README.md, Bounds: [0.001, 1000] kg); a scene
+// built in code can still carry them, and the simulation must end in sim_failure, not crash.
 TEST(Trial, AbsurdMassesAreASimFailureNotACrash) {
-  for (const char* scene : {"absurd_heavy.json", "absurd_light.json"}) {
-    const TrialRun run = RunTrial(Model(scene), Hand(), AcrossBox(0.03, 0.12), {});
-    EXPECT_EQ(run.result.outcome, TrialOutcome::kSimFailure) << scene << ": " << run.result;
+  for (const double mass : {1e308, 1e-310}) {
+    SceneLoadOptions load;
+    load.texels_per_metre = 50;
+    Scene scene = LoadScene(testing::SourceDir() / "tests/data/sim/box6.json", load);
+    scene.objects.at(0).mass = mass;
+    const TrialRun run = RunTrial(MakeSimSceneModel(scene, {}), Hand(), AcrossBox(0.03, 0.12), {});
+    EXPECT_EQ(run.result.outcome, TrialOutcome::kSimFailure) << mass << " kg: " << run.result;
     EXPECT_FALSE(run.result.detail.empty());
     EXPECT_STREQ(VisGraBName(run.result.outcome, run.result.detail), "SimulationFailure");
   }
