@@ -369,7 +369,7 @@ cv::Mat ReadFloatTiff(const std::filesystem::path& file) {
                                  kMaxImagePixels, kMaxImageSide));
   }
   // TIFFReadScanline writes one scanline into each row: it must be exactly a row.
-  if (TIFFScanlineSize64(tif.get()) != static_cast<tmsize_t>(w) * spp * 4) {
+  if (TIFFScanlineSize64(tif.get()) != static_cast<uint64_t>(w) * spp * 4) {
     throw InputError(file.string(), "", "TIFF scanline size does not match its width");
   }
   cv::Mat image(static_cast<int>(h), static_cast<int>(w), CV_32FC(spp));
