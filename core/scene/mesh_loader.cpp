@@ -120,8 +120,10 @@ void CheckElementCounts(const std::string& where, const char* format, double ver
 
 void CheckPlyHeader(const std::string& bytes, const std::string& where,
                     const MeshLoadOptions& options) {
+  if (bytes.compare(0, 3, "ply") != 0) return;  // assimp reports
   const size_t end = bytes.find("end_header");
-  if (bytes.compare(0, 3, "ply") != 0 || end == std::string::npos) return;  // assimp reports
+  // assimp 5.2's PLY reader runs past the end of a header without end_header (a crash).
+  if (end == std::string::npos) throw InputError(where, "", "PLY header without end_header");
   const size_t body_start = bytes.find('\n', end);
   const size_t body = body_start == std::string::npos ? 0 : bytes.size() - body_start - 1;
   bool ascii = true;
