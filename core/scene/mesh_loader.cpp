@@ -31,12 +31,15 @@ namespace {
 namespace fs = std::filesystem;
 
 // Every file assimp opens (the mesh file, OBJ material libraries, glTF buffers) goes through
-// here: only regular files (no FIFO that blocks, no /dev/zero that never ends) that the scene
-// paths allow, at most max_bytes each. Others look absent to assimp, which then reports them.
+// here: only regular files (no FIFO that blocks, no /dev/zero that never ends), in the mesh
+// file's own folder (its buffers and material libraries) or allowed by the scene paths, at most
+// max_bytes each. Others look absent to assimp, which then reports them.
 class BoundedIOSystem : public Assimp::DefaultIOSystem {
  public:
-  BoundedIOSystem(ScenePaths paths, size_t max_bytes)
-      : paths_(std::move(paths)), max_bytes_(max_bytes) {}
+  BoundedIOSystem(ScenePaths paths, const fs::path& mesh_file, size_t max_bytes)
+      : paths_(std::move(paths)), max_bytes_(max_bytes) {
+    paths_.read_only.push_back(AbsoluteNormal(mesh_file).parent_path());
+  }
 
   bool Exists(const char* file) const override { return Allowed(file); }
   Assimp::IOStream* Open(const char* file, const char* mode) override {
@@ -418,7 +421,7 @@ std::vector<MeshPart> LoadMeshFile(const fs::path& mesh_file, const MeshLoadOpti
   }
 
   Assimp::Importer importer;
-  importer.SetIOHandler(new BoundedIOSystem(options.paths, options.max_file_bytes));
+  importer.SetIOHandler(new BoundedIOSystem(options.paths, mesh_file, options.max_file_bytes));
   // Points and lines are not surfaces: drop them rather than failing on mixed files.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
