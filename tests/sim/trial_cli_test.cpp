@@ -98,15 +98,17 @@ TEST(TrialCli, ResultsAndFramesAreIdenticalRunTwiceAndWithOneOrTwoJobs) {
   EXPECT_EQ(outcomes.at(1), "miss");
 }
 
-TEST(TrialCli, AbsurdMassesGiveSimFailureRowsAndTheRunGoesOn) {
+// A mass of 1e308 kg is beyond the loader's bounds (scenes/README.md, Bounds: [0.001, 1000] kg),
+// so it never reaches Bullet: exit 2 naming the field, no output. (A scene built in code with
+// such a mass still ends its trials in sim_failure: Trial.AbsurdMassesAreASimFailureNotACrash.)
+TEST(TrialCli, AbsurdMassIsRefusedAtLoadNamingTheField) {
   const fs::path out = testing::ScratchDir() / "absurd";
   const auto r = Trial("absurd_heavy.json", "box6_grasps.json", out);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto outcomes = OutcomesById(out / "trials.json");
-  ASSERT_EQ(outcomes.size(), 6u);
-  for (int id : {0, 1, 3}) EXPECT_EQ(outcomes.at(id), "sim_failure") << id;
-  EXPECT_EQ(outcomes.at(2), "collision");  // decided before any step
-  EXPECT_NE(Slurp(out / "trials.csv").find("SimulationFailure"), std::string::npos);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("absurd_heavy.json: objects[0].model.mass: must be in [0.001, 1000] kg"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(TrialCli, BadInputIsOneLineExitTwoAndNoOutput) {
