@@ -3,10 +3,12 @@
 
 #include <cmath>
 
+#include "core/common/units.h"
+
 namespace ecvgrasp {
 namespace {
 
-constexpr double kTwoPi = 2.0 * EIGEN_PI;
+constexpr double kTwoPi = 2.0 * kPi;
 
 Eigen::Vector3d FaceNormal(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                            const Eigen::Vector3d& c) {

@@ -6,15 +6,10 @@
 #include <cmath>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/pose.h"
 
 namespace ecvgrasp {
-namespace {
-
-constexpr double kDegToRad = EIGEN_PI / 180.0;
-
-}  // namespace
-
 void InspectionViewOptions::Check() const {
   auto fail = [](const char* field, const std::string& what) {
     throw InputError("--set", std::string("views.") + field, what);
@@ -98,14 +93,14 @@ std::vector<InspectionView> MakeInspectionViews(const StereoRig& rig,
   const Eigen::Vector3d b = up.cross(a);
   const double elevation = options.elevation_deg * kDegToRad;
   for (int i = 0; i < options.ring_views; ++i) {
-    const double azimuth = 2.0 * EIGEN_PI * i / options.ring_views;
+    const double azimuth = 2.0 * kPi * i / options.ring_views;
     const Eigen::Vector3d dir =
         std::cos(elevation) * (std::cos(azimuth) * a + std::sin(azimuth) * b) +
         std::sin(elevation) * up;
     const Eigen::Vector3d eye = centre + distance * dir;
     views.push_back({fmt::format("ring-{}", i),
                      fmt::format("Ring view {} of {} ({:.0f}° round, {:.0f}° up)", i + 1,
-                                 options.ring_views, azimuth / kDegToRad, options.elevation_deg),
+                                 options.ring_views, azimuth * kRadToDeg, options.elevation_deg),
                      ring_camera, LookAt(eye, centre, up)});
   }
   return views;

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "core/common/errors.h"
+#include "core/common/units.h"
 #include "core/geometry/pose.h"
 #include "core/io/image_io.h"
 #include "render/embree/stereo_renderer.h"
@@ -114,7 +115,7 @@ Scene BoxScene(const Eigen::Vector3d& eye, double yaw_deg) {
   Material m;
   Scene scene = MakeTableScene(MakeRig(320, 240, eye, {0, 0, 0.05}), m);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = RotationFromRpy(0, 0, yaw_deg * EIGEN_PI / 180);
+  pose.linear() = RotationFromRpy(0, 0, yaw_deg * kDegToRad);
   pose.translation() = Eigen::Vector3d(0.01, 0.02, 0.06);
   AddObject(scene, "box", MakeBox({0.16, 0.07, 0.12}), m, pose);
   return scene;
@@ -376,7 +377,7 @@ TEST(InspectionViewsTest, CameraViewThenARingLookingAtTheFocus) {
     EXPECT_LT(std::asin(radius / c.norm()), half_fov_y) << v.id;
     // Elevation above the table: the optical axis points down by the elevation angle.
     const Eigen::Vector3d axis = v.world_from_cam.linear().col(2);
-    EXPECT_NEAR(std::asin(-axis.z()) * 180 / EIGEN_PI, options.elevation_deg, 1e-6) << v.id;
+    EXPECT_NEAR(std::asin(-axis.z()) * kRadToDeg, options.elevation_deg, 1e-6) << v.id;
     // Image "up" is world up (no roll).
     EXPECT_NEAR(v.world_from_cam.linear().col(0).z(), 0, 1e-9) << v.id;
   }
