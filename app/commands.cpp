@@ -27,6 +27,7 @@
 #include "core/sim/trial_runner.h"
 #include "core/stereo/rectify.h"
 #include "render/embree/stereo_renderer.h"
+#include "render/osmesa/gltf_export.h"
 
 namespace ecvgrasp {
 namespace fs = std::filesystem;
@@ -295,6 +296,11 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     page.page_data = std::move(result.page_data);
     page.options = PipelineOptionsToJson(options);
     page.option_catalogue = OptionCatalogue(options);
+    page.gl_renderer = result.gl_renderer;
+    if (!result.content_3d.children.empty()) {
+      page.gltf_file = "scene.glb";
+      WriteGltf(dir / page.gltf_file, result.content_3d);
+    }
     WriteScenePage(dir, page);
 
     cv::Mat thumb;

@@ -6,6 +6,8 @@
 #include <map>
 
 #include "core/common/options.h"
+#include "core/common/timer.h"
+#include "render/osmesa/report_views.h"
 
 namespace ecvgrasp {
 
@@ -61,8 +63,8 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
                             bool draw_layers, const Scene* scene,
                             const std::function<void(const PipelineState&)>& inspect) {
   AnalysisResult result;
-  PipelineState state(frame);
-  state.scene = scene;
+  PipelineState state(frame, scene);
+  std::vector<Layer3D> layers_3d;
   std::vector<std::pair<std::string, std::string>> timing_rows;
   for (const PipelineStage& stage : PipelineStages()) {
     if (stage.run) {
@@ -95,6 +97,29 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     if (draw_layers && stage.page_data) {
       for (auto& d : stage.page_data(state)) result.page_data.push_back(std::move(d));
     }
+    if (draw_layers && stage.layers_3d) {
+      for (Layer3D& l : stage.layers_3d(state)) layers_3d.push_back(std::move(l));
+    }
+  }
+  if (draw_layers && !layers_3d.empty()) {
+    // 3D layers after every 2D one, each from the left camera and a ring around the objects.
+    std::vector<std::pair<std::string, double>> ms;
+    StageTimer timer(ms);
+    const Eigen::AlignedBox3d focus =
+        scene && !scene->objects.empty() ? SceneObjectBounds(*scene) : FeatureFocus(layers_3d);
+    const std::vector<InspectionView> views = MakeInspectionViews(frame.rig, focus, options.views);
+    DrawList backdrop;
+    if (scene) AddSceneBackdrop(*scene, backdrop);
+    InspectionRenderer renderer(options.inspect);
+    for (ReportLayer& l : RenderReportLayers3D(layers_3d, backdrop, views, renderer)) {
+      result.layers.push_back(std::move(l));
+    }
+    result.content_3d = ExportTree(scene ? scene->name : "scene", layers_3d);
+    result.gl_renderer = renderer.gl_description();
+    timer.Done("3D views");
+    timing_rows.push_back(
+        {fmt::format("3D views: {} layers x {} views (ms)", layers_3d.size(), views.size()),
+         fmt::format("{:.0f}", ms.back().second)});
   }
   for (auto& row : timing_rows) result.summary.push_back(std::move(row));
   if (inspect) inspect(state);

@@ -26,6 +26,10 @@
 #include "core/sim/sim_options.h"
 #include "core/texture/texture_branch.h"
 #include "render/embree/stereo_renderer.h"
+#include "render/osmesa/gltf_export.h"
+#include "render/osmesa/inspection_renderer.h"
+#include "render/osmesa/layers_3d.h"
+#include "render/osmesa/views.h"
 #include "render/overlay/layer.h"
 
 namespace ecvgrasp {
@@ -37,6 +41,8 @@ struct PipelineOptions {
   GraspOptions grasps;
   SimOptions sim;            // grasp trials (trial, report)
   SceneTrialOptions trials;  // which of a scene's grasps report simulates
+  InspectionViewOptions views;      // the 3D views of the report
+  InspectionRenderOptions inspect;  // the OSMesa renderer of those views
   // Every `--set` stage, in the order the report's Configuration section lists them.
   template <class V>
   void VisitStages(V&& v) {
@@ -46,6 +52,8 @@ struct PipelineOptions {
     v("grasps", grasps);
     v("sim", sim);
     v("trials", trials);
+    v("views", views);
+    v("inspect", inspect);
   }
   void Check() const { CheckStages(*this); }
 };
@@ -63,11 +71,9 @@ nlohmann::json OptionCatalogue(const PipelineOptions& options);
 // What the stages have produced so far on one frame; each stage reads earlier members and
 // fills its own.
 struct PipelineState {
-  explicit PipelineState(const StereoFrame& f) : frame(f) {}
+  explicit PipelineState(const StereoFrame& f, const Scene* s = nullptr) : frame(f), scene(s) {}
   const StereoFrame& frame;
-  // The scene's true geometry when a stage may use it (report's trials); null for a real pair
-  // and for analyze.
-  const Scene* scene = nullptr;
+  const Scene* scene = nullptr;  // the scene the frame was rendered from; null for a real pair
   std::optional<EdgeBranchResult> edges;
   std::optional<TextureBranchResult> texture;
   std::optional<GraspSet> grasps;
@@ -90,6 +96,9 @@ struct PipelineStage {
   void (*to_json)(const PipelineState&, nlohmann::json& hierarchy) = nullptr;
   // The stage's report layers, in display order.
   std::vector<ReportLayer> (*layers)(const PipelineState&) = nullptr;
+  // The stage's 3D layers (world frame of ViewWorldFromCam): rendered from every view of the
+  // report and exported to the scene's glTF file.
+  std::vector<Layer3D> (*layers_3d)(const PipelineState&) = nullptr;
   std::vector<StageCount> (*counts)(const PipelineState&) = nullptr;
   // Files written beside hierarchy.json: (file name, content).
   std::vector<std::pair<std::string, nlohmann::json>> (*files)(const PipelineState&) = nullptr;
@@ -116,11 +125,14 @@ struct AnalysisResult {
   std::vector<ReportTable> tables;                             // scene page tables
   // Data of the scene page's scripts (PipelineStage::page_data).
   std::vector<std::pair<std::string, nlohmann::json>> page_data;
+  ExportNode content_3d;    // every stage's 3D layers, for the glTF export (when drawn)
+  std::string gl_renderer;  // the OpenGL implementation that drew the 3D views
 };
 
-// Runs every stage on the frame. Layers are drawn only when `draw_layers`. `scene`: the
-// frame's scene when stages may use its true geometry (report: the grasp trials), else null.
-// `inspect`, when set, sees the final state before it goes (the benchmark's grasp counts).
+// Runs every stage on the frame (rendered from `scene`, or a real pair when null; stages may
+// use its true geometry, e.g. the grasp trials). Layers, 3D views and the glTF content are made
+// only when `draw_layers`. `inspect`, when set, sees the final state before it goes (the
+// benchmark's grasp counts).
 AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
                             bool draw_layers, const Scene* scene = nullptr,
                             const std::function<void(const PipelineState&)>& inspect = {});

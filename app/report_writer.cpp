@@ -70,7 +70,20 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
   nlohmann::json branches = nlohmann::json::array();
   for (const ReportLayer& layer : in.layers) {
     std::string file = layer.existing_file;
-    if (file.empty()) {
+    nlohmann::json views = nlohmann::json::array();
+    if (!layer.views.empty()) {
+      fs::create_directories(dir / "layers" / layer.id);
+      for (size_t i = 0; i < layer.views.size(); ++i) {
+        const ReportView& v = layer.views[i];
+        const std::string view_file = "layers/" + layer.id + "/" + v.id + ".png";
+        WritePng(dir / view_file, v.image);
+        views.push_back({{"file", view_file},
+                         {"title", v.title},
+                         {"index", static_cast<long long>(i)},
+                         {"first", i == 0}});
+      }
+      file = views[0]["file"];
+    } else if (file.empty()) {
       file = "layers/" + layer.id + ".png";
       WritePng(dir / file, layer.image);
     }
@@ -80,8 +93,15 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
                         {"value", layer.counts[i].second},
                         {"last", i + 1 == layer.counts.size()}});
     }
-    nlohmann::json l = {{"id", layer.id}, {"title", layer.title}, {"caption", layer.caption},
-                        {"file", file},   {"counts", counts},     {"has_counts", !counts.empty()}};
+    nlohmann::json l = {{"id", layer.id},
+                        {"title", layer.title},
+                        {"caption", layer.caption},
+                        {"file", file},
+                        {"counts", counts},
+                        {"has_counts", !counts.empty()},
+                        {"is_3d", !views.empty()},
+                        {"views", views},
+                        {"view_count", static_cast<long long>(views.size())}};
     if (!layer.counts.empty()) l["main_count"] = layer.counts.front().second;
     auto it = std::find_if(branches.begin(), branches.end(),
                            [&](const nlohmann::json& b) { return b["name"] == layer.branch; });
@@ -163,6 +183,9 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
       {"warnings", in.warnings},
       {"has_warnings", !in.warnings.empty()},
       {"scripts", scripts},
+      {"version", kVersion},
+      {"gltf", in.gltf_file},
+      {"gl_renderer", in.gl_renderer},
   };
   WriteJsonFile(dir / "hierarchy.json", in.hierarchy);
   WriteJsonFile(dir / "options.json", in.options);

@@ -39,11 +39,13 @@ struct ScenePageInput {
   std::vector<ReportTable> tables;                             // the stages' tables
   // Written as <name>.js (window.ECVGRASP_DATA[name] = JSON) and loaded by the page.
   std::vector<std::pair<std::string, nlohmann::json>> page_data;
+  std::string gltf_file;    // the scene's glTF export beside the page, empty when none
+  std::string gl_renderer;  // the OpenGL implementation of the 3D views (shown on the page)
 };
 
-// Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png,
-// hierarchy.json, options.json and the stages' files (grasps.json, trials.json, trials.csv,
-// frames/). `dir` must exist.
+// Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png (a 3D layer's
+// views as layers/<layer>/<view>.png), hierarchy.json, options.json and the stages' files
+// (grasps.json, trials.json, trials.csv, frames/). `dir` must exist.
 void WriteScenePage(const std::filesystem::path& dir, const ScenePageInput& in);
 // Writes each (relative path, bytes) under `dir`, creating sub-folders.
 void WriteRawFiles(const std::filesystem::path& dir,

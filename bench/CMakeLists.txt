@@ -19,3 +19,4 @@ ecvgrasp_bench(edges_bench DEPS ecv_edges)      # edge branch vs StereoSGBM, sam
 ecvgrasp_bench(texture_bench DEPS ecv_texture)  # texture branch vs StereoSGBM, same run
 ecvgrasp_bench(grasp_bench DEPS ecv_grasp)    # grasp generation per demo scene
 ecvgrasp_bench(sim_bench DEPS ecv_sim)          # grasp trials per second, 1 and 2 jobs
+ecvgrasp_bench(inspection_bench DEPS ecv_render_osmesa)  # one OSMesa 3D view

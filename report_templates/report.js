@@ -1,17 +1,53 @@
 // SPDX-License-Identifier: MIT
-// Layer viewer for scene pages: one layer visible at a time; buttons, arrow keys, or the URL
-// hash (#layer-<id>) select it. Works from file:// with no network and no libraries.
+// Layer viewer for scene pages: one layer visible at a time; buttons, the up/down arrow keys,
+// or the URL hash (#layer-<id>) select it. A 3D layer holds one image per viewpoint; the
+// viewpoint is stepped with its buttons, the left/right arrow keys or by dragging the image,
+// and is shared by every 3D layer so layers compare from the same side. Works from file://
+// with no network and no libraries; text from the page is only ever set with textContent.
 (function () {
   'use strict';
   document.documentElement.classList.remove('no-js');
   var buttons = Array.prototype.slice.call(document.querySelectorAll('[data-layer]'));
   if (buttons.length === 0) return;
+  var view = 0;  // the current viewpoint of every 3D layer
+
+  function panel(id) { return document.getElementById('layer-' + id); }
+  function activePanel() {
+    var b = buttons[current()];
+    return b ? panel(b.getAttribute('data-layer')) : null;
+  }
+  function viewsOf(p) {
+    return p ? Array.prototype.slice.call(p.querySelectorAll('.view-stage img')) : [];
+  }
+  // Shows viewpoint `view` (modulo the layer's count) of a 3D layer panel.
+  function showView(p) {
+    var imgs = viewsOf(p);
+    if (imgs.length === 0) return;
+    var k = ((view % imgs.length) + imgs.length) % imgs.length;
+    imgs.forEach(function (img, i) {
+      img.hidden = i !== k;
+      // Fetch the neighbours too, so stepping shows them at once.
+      if (Math.abs(i - k) <= 1 || Math.abs(i - k) === imgs.length - 1) img.loading = 'eager';
+    });
+    var title = p.querySelector('.view-title');
+    if (title) title.textContent = imgs[k].getAttribute('alt');
+    var index = p.querySelector('.view-index');
+    if (index) index.textContent = (k + 1) + ' / ' + imgs.length;
+  }
+  function step(delta) {
+    var p = activePanel();
+    var n = viewsOf(p).length;
+    if (n === 0) return;
+    view = (((view + delta) % n) + n) % n;
+    showView(p);
+  }
   function show(id, remember) {
     buttons.forEach(function (b) {
       var on = b.getAttribute('data-layer') === id;
       b.setAttribute('aria-pressed', on ? 'true' : 'false');
-      var panel = document.getElementById('layer-' + b.getAttribute('data-layer'));
-      if (panel) panel.classList.toggle('active', on);
+      var p = panel(b.getAttribute('data-layer'));
+      if (p) p.classList.toggle('active', on);
+      if (on) showView(p);
     });
     if (remember && history.replaceState) history.replaceState(null, '', '#layer-' + id);
   }
@@ -24,9 +60,38 @@
   buttons.forEach(function (b) {
     b.addEventListener('click', function () { show(b.getAttribute('data-layer'), true); });
   });
+  Array.prototype.slice.call(document.querySelectorAll('[data-step]')).forEach(function (b) {
+    b.addEventListener('click', function () { step(parseInt(b.getAttribute('data-step'), 10)); });
+  });
+  // Dragging: every 40 px sideways turns the ring one view (drag left: the camera moves right).
+  Array.prototype.slice.call(document.querySelectorAll('.view-stage')).forEach(function (stage) {
+    var start = null;
+    stage.addEventListener('pointerdown', function (e) {
+      start = e.clientX;
+      if (stage.setPointerCapture) stage.setPointerCapture(e.pointerId);
+      e.preventDefault();
+    });
+    stage.addEventListener('pointermove', function (e) {
+      if (start === null) return;
+      var steps = Math.trunc((e.clientX - start) / 40);
+      if (steps !== 0) {
+        step(-steps);
+        start += steps * 40;
+      }
+    });
+    ['pointerup', 'pointercancel'].forEach(function (t) {
+      stage.addEventListener(t, function () { start = null; });
+    });
+  });
   document.addEventListener('keydown', function (e) {
     if (e.target && (e.target.tagName === 'INPUT' || e.target.tagName === 'TEXTAREA')) return;
     var i = current();
+    var is3d = viewsOf(activePanel()).length > 0;
+    if (is3d && (e.key === 'ArrowLeft' || e.key === 'ArrowRight')) {
+      e.preventDefault();
+      step(e.key === 'ArrowRight' ? 1 : -1);
+      return;
+    }
     if (e.key === 'ArrowDown' || e.key === 'ArrowRight') i = Math.min(buttons.length - 1, i + 1);
     else if (e.key === 'ArrowUp' || e.key === 'ArrowLeft') i = Math.max(0, i - 1);
     else return;

@@ -17,6 +17,9 @@ PipelineStage EdgeStage() {
     hierarchy.update(EdgeHierarchyToJson(*state.edges));
   };
   s.layers = [](const PipelineState& state) { return DrawEdgeLayers(state.frame, *state.edges); };
+  s.layers_3d = [](const PipelineState& state) {
+    return EdgeLayers3D(*state.edges, ViewWorldFromCam(state.frame.rig));
+  };
   s.counts = [](const PipelineState& state) {
     const EdgeBranchResult& e = *state.edges;
     return std::vector<StageCount>{

@@ -20,6 +20,12 @@ PipelineStage InputStage() {
     for (ReportLayer& l : DrawGroundTruthLayers(state.frame)) layers.push_back(std::move(l));
     return layers;
   };
+  // A rendered scene's true geometry; a real pair has none.
+  s.layers_3d = [](const PipelineState& state) {
+    std::vector<Layer3D> layers;
+    if (state.scene) layers.push_back(SceneLayer3D(*state.scene));
+    return layers;
+  };
   return s;
 }
 

@@ -101,6 +101,10 @@ PipelineStage TextureStage() {
   s.layers = [](const PipelineState& state) {
     return DrawTextureLayers(state.frame, *state.texture);
   };
+  s.layers_3d = [](const PipelineState& state) {
+    return TextureLayers3D(*state.texture, ViewWorldFromCam(state.frame.rig),
+                           state.frame.rig.camera.fx);
+  };
   s.counts = [](const PipelineState& state) {
     const TextureBranchResult& t = *state.texture;
     long boundary = 0;

@@ -46,6 +46,49 @@ void AddSceneGeometry(const Scene& scene, DrawList& draw, float alpha) {
   }
 }
 
+void AddSceneBackdrop(const Scene& scene, DrawList& draw) {
+  const TriangleStyle context{/*lit=*/true, /*context=*/true};
+  draw.AddMesh(scene.table.part.mesh, Eigen::Isometry3d::Identity(), Rgba(0.5f, 0.5f, 0.5f, 1),
+               context, false);
+  for (const SceneObject& o : scene.objects) {
+    for (const MeshPart& part : o.parts) {
+      draw.AddMesh(part.mesh, o.world_from_object, Rgba(0.3f, 0.3f, 0.31f, 1), context, false);
+    }
+  }
+}
+
+Layer3D SceneLayer3D(const Scene& scene) {
+  Layer3D layer;
+  layer.id = "3d-scene";
+  layer.title = "True scene geometry";
+  layer.branch = "scene (3D)";
+  layer.caption =
+      "The scene's objects and table as the renderer and the simulator know them, each in its "
+      "mean colour.";
+  layer.with_backdrop = false;
+  AddSceneGeometry(scene, layer.draw);
+  ExportNode table;
+  table.name = "table";
+  const Eigen::Vector3f t = PartColour(scene.table.part);
+  table.draw.AddMesh(scene.table.part.mesh, Eigen::Isometry3d::Identity(), Opaque(t));
+  layer.export_parts.push_back(std::move(table));
+  for (const SceneObject& o : scene.objects) {
+    ExportNode node;
+    node.name = o.name;
+    node.parent_from_node = o.world_from_object;
+    for (const MeshPart& part : o.parts) {
+      node.draw.AddMesh(part.mesh, Eigen::Isometry3d::Identity(), Opaque(PartColour(part)));
+    }
+    layer.export_parts.push_back(std::move(node));
+  }
+  long triangles = 0;
+  for (const SceneObject& o : scene.objects) {
+    for (const MeshPart& part : o.parts) triangles += static_cast<long>(part.mesh.triangles.size());
+  }
+  layer.counts = {{"objects", static_cast<long>(scene.objects.size())}, {"triangles", triangles}};
+  return layer;
+}
+
 Eigen::AlignedBox3d SceneObjectBounds(const Scene& scene) {
   Eigen::AlignedBox3d box;
   for (const SceneObject& o : scene.objects) {
@@ -66,6 +109,7 @@ std::vector<Layer3D> EdgeLayers3D(const EdgeBranchResult& edges,
     Layer3D layer;
     layer.id = "3d-segments";
     layer.title = "3D line segments";
+    layer.branch = "edges (3D)";
     layer.caption =
         "Each matched primitive as a short 3D bar along its direction, in the colour of the "
         "contour it joined (grey: in no contour).";
@@ -94,14 +138,15 @@ std::vector<Layer3D> EdgeLayers3D(const EdgeBranchResult& edges,
     draw.AddPolyline(points, colour, width);
     if (!points.empty()) {
       const double r = 0.0025 * width / 3;
-      draw.AddSphere(points.front(), r, colour, 6, 10);
-      draw.AddSphere(points.back(), r, colour, 6, 10);
+      draw.AddSphere(points.front(), r, colour, 4, 8);
+      draw.AddSphere(points.back(), r, colour, 4, 8);
     }
   };
   {
     Layer3D layer;
     layer.id = "3d-contours";
     layer.title = "Contours";
+    layer.branch = "edges (3D)";
     layer.caption = "Each contour's fitted 3D polyline in its own colour, balls at its two ends.";
     long points = 0;
     for (const Contour& c : edges.contours) {
@@ -116,31 +161,37 @@ std::vector<Layer3D> EdgeLayers3D(const EdgeBranchResult& edges,
     Layer3D layer;
     layer.id = "3d-contour-pairs";
     layer.title = "Coplanar co-coloured contour pairs";
+    layer.branch = "edges (3D)";
     layer.caption =
-        "Each pair in its own colour with a thin line joining the contours' centres; pairs with "
-        "a contour on the table plane thin and grey.";
+        "Contours that pair up, each drawn once in its own colour, and a thin line joining the "
+        "centres of every pair in the pair's colour; contours paired only on the table plane "
+        "thin and grey.";
+    const int n = static_cast<int>(edges.contours.size());
     std::vector<const Contour*> by_id(edges.contours.size(), nullptr);
     for (const Contour& c : edges.contours) {
-      if (c.id.value >= 0 && c.id.value < static_cast<int>(by_id.size())) by_id[c.id.value] = &c;
+      if (c.id.value >= 0 && c.id.value < n) by_id[c.id.value] = &c;
     }
+    // 0: in no pair, 1: only in table pairs, 2: in an object pair.
+    std::vector<int> role(edges.contours.size(), 0);
     int k = 0;
     long on_table = 0;
     for (const ContourPair& p : edges.contour_pairs) {
-      const bool valid_a = p.a.value >= 0 && p.a.value < static_cast<int>(by_id.size());
-      const bool valid_b = p.b.value >= 0 && p.b.value < static_cast<int>(by_id.size());
-      if (!valid_a || !valid_b || !by_id[p.a.value] || !by_id[p.b.value]) continue;
-      const Contour& a = *by_id[p.a.value];
-      const Contour& b = *by_id[p.b.value];
+      if (p.a.value < 0 || p.a.value >= n || p.b.value < 0 || p.b.value >= n) continue;
+      const Contour* a = by_id[p.a.value];
+      const Contour* b = by_id[p.b.value];
+      if (!a || !b) continue;
+      const int r = p.on_table ? 1 : 2;
+      role[p.a.value] = std::max(role[p.a.value], r);
+      role[p.b.value] = std::max(role[p.b.value], r);
       if (p.on_table) {
         ++on_table;
-        add_contour(layer.draw, a, kGrey, 1);
-        add_contour(layer.draw, b, kGrey, 1);
         continue;
       }
-      const Rgba colour = Distinct(k++);
-      add_contour(layer.draw, a, colour, 3);
-      add_contour(layer.draw, b, colour, 3);
-      layer.draw.AddLine(world_from_cam * a.centre, world_from_cam * b.centre, colour, 1);
+      layer.draw.AddLine(world_from_cam * a->centre, world_from_cam * b->centre, Distinct(k++), 1);
+    }
+    for (int i = 0; i < n; ++i) {
+      if (role[i] == 0 || !by_id[i]) continue;
+      add_contour(layer.draw, *by_id[i], role[i] == 2 ? Distinct(i) : kGrey, role[i] == 2 ? 3 : 1);
     }
     layer.counts = {{"pairs", static_cast<long>(edges.contour_pairs.size())},
                     {"on the table", on_table}};
@@ -158,6 +209,7 @@ std::vector<Layer3D> TextureLayers3D(const TextureBranchResult& texture,
     Layer3D layer;
     layer.id = "3d-texlets";
     layer.title = "3D texlets";
+    layer.branch = "texture (3D)";
     layer.caption =
         "Each texlet as a disc of its cell's size on its fitted plane, in its mean colour "
         "(on the table: dimmed).";
@@ -176,17 +228,20 @@ std::vector<Layer3D> TextureLayers3D(const TextureBranchResult& texture,
     layer.counts = {{"texlets", static_cast<long>(texture.texlets.size())}, {"on table", on_table}};
     layers.push_back(std::move(layer));
   }
+  // Outlines keep neighbouring rectangles apart; on the table a lighter one keeps it calm.
   auto add_surfling = [&](DrawList& draw, const Surfling& s, const Rgba& colour) {
     const Eigen::Vector3d c = world_from_cam * s.centre;
     const Eigen::Vector3d u = 0.5 * s.length * (rotation * s.major_axis);
     const Eigen::Vector3d v = 0.5 * s.width * (rotation * s.minor_axis());
     draw.AddRectangle(c, u, v, colour, feature);
-    draw.AddPolyline({c - u - v, c + u - v, c + u + v, c - u + v}, kDark, 1, /*closed=*/true);
+    draw.AddPolyline({c - u - v, c + u - v, c + u + v, c - u + v}, s.on_table ? kGrey : kDark, 1,
+                     /*closed=*/true);
   };
   {
     Layer3D layer;
     layer.id = "3d-surflings";
     layer.title = "Surflings";
+    layer.branch = "texture (3D)";
     layer.caption = "Each surfling as its fitted rectangle (length x width) in its mean colour.";
     for (const Surfling& s : texture.surflings) add_surfling(layer.draw, s, Opaque(s.colour));
     layer.counts = {{"surflings", static_cast<long>(texture.surflings.size())}};
@@ -196,6 +251,7 @@ std::vector<Layer3D> TextureLayers3D(const TextureBranchResult& texture,
     Layer3D layer;
     layer.id = "3d-surfaces";
     layer.title = "Surfaces and boundaries";
+    layer.branch = "texture (3D)";
     layer.caption =
         "Surflings in the colour of their surface (the table grey); arrows: outward directions of "
         "boundary surflings (red; grey on the table); yellow balls: corners.";

@@ -15,12 +15,16 @@
 #include "core/scene/scene.h"
 #include "core/texture/texture_branch.h"
 #include "render/osmesa/draw_list.h"
+#include "render/osmesa/gltf_export.h"
 
 namespace ecvgrasp {
 
 // The scene's objects (each part in its albedo, or its texture's mean colour) and the table, lit,
 // as context geometry. `alpha` < 1 draws them see-through.
 void AddSceneGeometry(const Scene& scene, DrawList& draw, float alpha = 1.0f);
+// The same geometry in neutral greys: the backdrop of feature layers, so a texlet in its mean
+// colour stands out from the object it lies on.
+void AddSceneBackdrop(const Scene& scene, DrawList& draw);
 
 // Bounds of the scene's objects (their tessellation, world frame); empty when it has none.
 Eigen::AlignedBox3d SceneObjectBounds(const Scene& scene);
@@ -28,10 +32,18 @@ Eigen::AlignedBox3d SceneObjectBounds(const Scene& scene);
 struct Layer3D {
   std::string id;       // "3d-segments", ...: file stem and HTML id
   std::string title;    // shown to the user
+  std::string branch;   // page group, e.g. "edges (3D)"
   std::string caption;  // what the colours mean
   DrawList draw;        // world frame of the views
   std::vector<std::pair<std::string, long>> counts;
+  bool with_backdrop = true;  // drawn over the scene's backdrop (AddSceneBackdrop) when known
+  // The layer's nodes in the glTF export; empty: one node holding `draw`.
+  std::vector<ExportNode> export_parts = {};
 };
+
+// The scene's true geometry as a 3D layer ("3d-scene"): one export node per object and the
+// table.
+Layer3D SceneLayer3D(const Scene& scene);
 
 // Layers of the edge branch: segments (bars along their direction, coloured by the contour they
 // joined, grey when none), contours (polylines, spheres at the ends), contour pairs.

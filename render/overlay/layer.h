@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A report layer: one image the scene page shows (an overlay over the left image, or a full
-// image such as the disparity), with its title and feature counts.
+// image such as the disparity), or a 3D layer seen from several viewpoints the user steps
+// through, with its title and feature counts.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -9,6 +10,13 @@
 #include <vector>
 
 namespace ecvgrasp {
+
+// One viewpoint of a 3D layer (render/osmesa/views.h).
+struct ReportView {
+  std::string id;     // file stem, [a-z0-9-]
+  std::string title;  // shown to the user
+  cv::Mat image;      // CV_8UC3 BGR
+};
 
 struct ReportLayer {
   std::string id;       // file stem and HTML id, [a-z0-9_-]
@@ -20,6 +28,8 @@ struct ReportLayer {
   // When set, the page shows this file (relative to the scene page, e.g. "left.png") and
   // `image` is not written again.
   std::string existing_file = {};
+  // A 3D layer: its views in stepping order (the left camera first); `image` is then unused.
+  std::vector<ReportView> views = {};
 };
 
 }  // namespace ecvgrasp

@@ -3,6 +3,8 @@
 // and fails (exit 1, one "FAIL ..." line per problem on stderr) on:
 //   - a console error, a page error, a dialog, a request that is not file://, an image that did
 //     not load, a layer button that shows nothing, arrow keys that do not step;
+//   - switching layers, or stepping a 3D layer's view (button, arrow key, drag), that leaves the
+//     visible image unchanged; a 3D viewpoint that is not kept when switching 3D layers;
 //   - an index that does not list every scene: fewer than --scenes N, fewer than the scene
 //     folders beside it, or fewer than its own "N scene(s)" line says;
 //   - layer images that are not the layers' own: two layers showing the same file or the same
@@ -13,7 +15,8 @@
 //   - markup that does not belong to the report: inline scripts, on* event attributes, elements
 //     of class "injected"; with --literal TEXT, TEXT must show literally in the index's scene
 //     table and in each scene page's title, heading and category line.
-// Usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT]
+// Screenshots of what it saw go to --shots DIR (test artefacts: look at them).
+// Usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT] [--shots DIR]
 import { chromium } from 'playwright-core';
 import crypto from 'node:crypto';
 import fs from 'node:fs';
@@ -25,9 +28,11 @@ const args = process.argv.slice(2);
 const indexPath = args[0];
 let expectScenes = null;
 let expectLiteral = null;
+let shotsDir = null;
 for (let i = 1; i < args.length; i += 2) {
   if (args[i] === '--scenes') expectScenes = Number(args[i + 1]);
   else if (args[i] === '--literal') expectLiteral = args[i + 1];
+  else if (args[i] === '--shots') shotsDir = args[i + 1];
   else {
     console.error(`usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT]; unknown ${args[i]}`);
     process.exit(2);
@@ -42,6 +47,7 @@ const problems = [];
 const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'ecvgrasp-chromium-'));
 // A fresh profile per run (playwright passes it as --user-data-dir).
 const context = await chromium.launchPersistentContext(userDataDir, {
+  viewport: { width: 1400, height: 1000 },
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
   headless: true,
   args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-quic',
@@ -53,6 +59,28 @@ page.on('pageerror', (e) => problems.push(`page error on ${page.url()}: ${e.mess
 page.on('dialog', async (d) => { problems.push(`dialog opened (injected script?): ${d.message()}`); await d.dismiss(); });
 page.on('request', (r) => { if (!r.url().startsWith('file://')) problems.push(`network request: ${r.url()}`); });
 page.on('requestfailed', (r) => problems.push(`failed request: ${r.url()}`));
+
+if (shotsDir) fs.mkdirSync(shotsDir, { recursive: true });
+let shotCount = 0;
+async function shot(name, locator) {
+  if (!shotsDir) return;
+  const file = path.join(shotsDir, `${String(++shotCount).padStart(2, '0')}-${name}.png`);
+  if (locator) await locator.screenshot({ path: file });
+  else await page.screenshot({ path: file });
+}
+
+// The visible image of the active layer once it has loaded: its src and the view's pixels.
+async function visibleLayer(id) {
+  const sel = `#layer-${id}.active img:not([hidden])`;
+  const ok = await page.waitForFunction((q) => {
+    const el = document.querySelector(q);
+    return el && el.complete && el.naturalWidth > 0;
+  }, sel, { timeout: 10000 }).catch(() => null);
+  if (!ok) return null;
+  const src = await page.$eval(sel, (i) => i.getAttribute('src'));
+  const pixels = await page.locator('.layer-view').screenshot();
+  return { src, pixels };
+}
 
 async function brokenImages() {
   return page.$$eval('img', (imgs) => imgs
@@ -83,6 +111,7 @@ function sha1(file) {
 
 const indexUrl = pathToFileURL(path.resolve(indexPath)).href;
 await page.goto(indexUrl, { waitUntil: 'load' });
+await shot('index');
 const links = await page.$$eval('#scenes a[href$="index.html"]', (as) => [...new Set(as.map((a) => a.href))]);
 if (links.length === 0) problems.push('index.html lists no scene pages');
 for (const src of await brokenImages()) problems.push(`index: image not loaded: ${src}`);
@@ -111,9 +140,10 @@ if (expectLiteral) {
 
 const kHierarchyKeys = ['primitives2d', 'segments3d', 'contours', 'contour_pairs', 'texlets', 'surflings', 'surfaces'];
 
-let layersChecked = 0;
+let layersChecked = 0, viewsStepped = 0;
 for (const link of links) {
   await page.goto(link, { waitUntil: 'load' });
+  await shot('scene-top');
   const pageFile = fileURLToPath(link);
   const pageDir = path.dirname(pageFile);
   for (const id of ['#img-left', '#img-right']) {
@@ -123,15 +153,61 @@ for (const link of links) {
   await foreignMarkup(link);
   const buttons = await page.$$('[data-layer]');
   if (buttons.length === 0) problems.push(`${link}: no layer buttons`);
+  let previous = null;
+  const layers3d = [];
   for (const b of buttons) {
     const id = await b.getAttribute('data-layer');
     await b.click();
-    const img = await page.waitForFunction((layer) => {
-      const el = document.querySelector(`#layer-${layer}.active img`);
-      return el && el.complete && el.naturalWidth > 0;
-    }, id, { timeout: 10000 }).catch(() => null);
-    if (!img) problems.push(`${link}: layer ${id} not shown or its image did not load`);
-    else layersChecked++;
+    const seen = await visibleLayer(id);
+    if (!seen) {
+      problems.push(`${link}: layer ${id} not shown or its image did not load`);
+      continue;
+    }
+    layersChecked++;
+    if (previous && previous.pixels.equals(seen.pixels)) {
+      problems.push(`${link}: switching to layer ${id} left the visible image unchanged`);
+    }
+    previous = seen;
+    if (await page.$(`#layer-${id}.layer-3d`)) layers3d.push(id);
+  }
+  // 3D layers: stepping the view (button, key, drag) changes the image; the view is shared.
+  for (const [k, id] of layers3d.entries()) {
+    await page.click(`[data-layer="${id}"]`);
+    const before = await visibleLayer(id);
+    await page.click(`#layer-${id} [data-step="1"]`);
+    const after = await visibleLayer(id);
+    if (!before || !after || before.src === after.src || before.pixels.equals(after.pixels)) {
+      problems.push(`${link}: stepping the 3D view of ${id} did not change the image`);
+    } else {
+      viewsStepped++;
+    }
+    if (k === 0) {
+      await page.locator(`#layer-${id} .view-controls`).scrollIntoViewIfNeeded();
+      await shot(`${id}-view`, page.locator('#layers'));
+      await page.keyboard.press('ArrowRight');
+      const keyed = await visibleLayer(id);
+      if (!keyed || keyed.src === after?.src) problems.push(`${link}: ArrowRight did not step the view of ${id}`);
+      const box = await page.locator(`#layer-${id} .view-stage`).boundingBox();
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(box.x + box.width / 2 - 100, box.y + box.height / 2, { steps: 8 });
+      await page.mouse.up();
+      const dragged = await visibleLayer(id);
+      if (!dragged || dragged.src === keyed?.src) problems.push(`${link}: dragging did not turn the view of ${id}`);
+      await shot(`${id}-dragged`, page.locator('#layers'));
+    }
+  }
+  if (layers3d.length > 1) {
+    const a = layers3d[0], b = layers3d[layers3d.length - 1];
+    await page.click(`[data-layer="${a}"]`);
+    await page.click(`#layer-${a} [data-step="1"]`);
+    const ia = await page.textContent(`#layer-${a} .view-index`);
+    await page.click(`[data-layer="${b}"]`);
+    const ib = await page.textContent(`#layer-${b} .view-index`);
+    if (ia !== ib) problems.push(`${link}: 3D view not kept between layers (${a} at ${ia}, ${b} at ${ib})`);
+    await visibleLayer(b);
+    await page.locator(`#layer-${b} .view-controls`).scrollIntoViewIfNeeded();
+    await shot(`${b}-same-view`, page.locator('#layers'));
   }
   // Each layer shows its own image: distinct files with distinct pixels; only the "left" layer
   // may show the stereo pair's left image.
@@ -245,5 +321,6 @@ if (problems.length > 0) {
   for (const p of problems) console.error(`FAIL ${p}`);
   process.exit(1);
 }
-console.log(`ok: ${links.length} scene page(s), ${layersChecked} layer(s) shown, no console errors`);
+console.log(`ok: ${links.length} scene page(s), ${layersChecked} layer(s) shown, ` +
+            `${viewsStepped} 3D view step(s), no console errors`);
 

@@ -3,7 +3,8 @@
 # CTest entry: builds the demo report and a report of a scene whose name carries HTML, checks
 # both in headless Chromium, then checks that the checker itself fails on edited copies of
 # them: each edit breaks one thing the checker promises to catch, and the checker must exit 1
-# naming it. Usage: run_browser_test.sh <ecvgrasp binary> <scratch dir>
+# naming it. Screenshots (test artefacts: look at them) are left in <scratch dir>/shots-demo
+# and shots-evil. Usage: run_browser_test.sh <ecvgrasp binary> <scratch dir>
 set -euo pipefail
 bin="$1"; scratch="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -11,7 +12,7 @@ scenes="$(cd "$here/../../scenes" && pwd)"
 rm -rf "$scratch"; mkdir -p "$scratch"
 demo_scenes="$(ls "$scenes/demo"/*.json | wc -l)"
 index="$("$bin" demo --out "$scratch/demo" --set render.spp=1 | tail -n 1)"
-node "$here/check_report.mjs" "$index" --scenes "$demo_scenes"
+node "$here/check_report.mjs" "$index" --scenes "$demo_scenes" --shots "$scratch/shots-demo"
 # The surface inspector of the two touching boxes: panel numbers, fate toggles (issue 14).
 node "$here/check_inspector.mjs" "$scratch/demo/scenes/saltbox-teabox-touching/index.html" \
   "$scratch/inspector-double_touching.png"
@@ -20,7 +21,7 @@ node "$here/check_inspector.mjs" "$scratch/demo/scenes/saltbox-teabox-touching/i
 mkdir -p "$scratch/evil/objects"
 cp -r "$scenes/objects/." "$scratch/evil/objects/"
 first="$(ls "$scenes/demo"/*.json | head -n 1)"
-name='<script>alert(1)</script><b class="injected">x</b> & "q"'
+name='<img src=x onerror=alert(1)><script>alert(1)</script><b class="injected">x</b> & "q"'
 node -e '
   const fs = require("fs");
   const s = JSON.parse(fs.readFileSync(process.argv[1], "utf8"));
@@ -30,7 +31,8 @@ node -e '
   fs.writeFileSync(process.argv[3], JSON.stringify(s, null, 1));
 ' "$first" "$name" "$scratch/evil/scene.json"
 evil="$("$bin" report "$scratch/evil/scene.json" --out "$scratch/evil-report" --set render.spp=1 | tail -n 1)"
-node "$here/check_report.mjs" "$evil" --scenes 1 --literal '<script>alert(1)</script>'
+node "$here/check_report.mjs" "$evil" --scenes 1 --literal '<img src=x onerror=alert(1)><script>alert(1)</script>' \
+  --shots "$scratch/shots-evil"
 
 # The checker must fail on each edited report. `edit <case> <report> <node script> [args]`
 # copies the report to $scratch/edited/<case> and runs the script on the copy (arguments: the
@@ -88,7 +90,7 @@ expect_fail layers-all-left "shows the stereo image left.png" --scenes 1
 edit layers-same-pixels "$evil_dir" "$pages"'
   for (const p of pages) {
     const layers = path.join(path.dirname(p), "layers");
-    const files = fs.readdirSync(layers);
+    const files = fs.readdirSync(layers).filter((f) => f.endsWith(".png"));
     for (const f of files) fs.copyFileSync(path.join(layers, files[0]), path.join(layers, f));
   }'
 expect_fail layers-same-pixels "show identical pixels" --scenes 1

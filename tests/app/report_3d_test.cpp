@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// The report's 3D content end to end: every 3D layer's views written at the configured size,
+// the scene's glTF export (re-imported with assimp: the layer nodes, one node per scene object
+// and the table, meshes under every layer), byte-identical 3D outputs across runs, and a real
+// pair's 3D layers without the scene's true geometry.
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+
+#include <assimp/Importer.hpp>
+#include <fstream>
+#include <functional>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "tests/testing/test_paths.h"
+
+namespace ecvgrasp {
+namespace {
+namespace fs = std::filesystem;
+using testing::RunEcvgrasp;
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* const kSmallViews =
+    " --set render.spp=1 --set views.width=320 --set views.ring_views=3";
+const std::vector<std::string> kFeatureLayers = {"3d-segments", "3d-contours",  "3d-contour-pairs",
+                                                 "3d-texlets",  "3d-surflings", "3d-surfaces"};
+const std::vector<std::string> kViews = {"camera", "ring-0", "ring-1", "ring-2"};
+
+const aiNode* Find(const aiNode* node, const std::string& name) {
+  if (name == node->mName.C_Str()) return node;
+  for (unsigned i = 0; i < node->mNumChildren; ++i) {
+    if (const aiNode* n = Find(node->mChildren[i], name)) return n;
+  }
+  return nullptr;
+}
+
+int MeshesUnder(const aiNode* node) {
+  int n = static_cast<int>(node->mNumMeshes);
+  for (unsigned i = 0; i < node->mNumChildren; ++i) n += MeshesUnder(node->mChildren[i]);
+  return n;
+}
+
+TEST(Report3D, SceneReportHasEveryLayerFromEveryViewAndAGltfExport) {
+  const fs::path dir = testing::ScratchDir();
+  const fs::path scene = testing::ScenesDir() / "demo" / "double_apart.json";
+  const auto r = RunEcvgrasp("report " + Quote(scene) + " --out " + Quote(dir / "a") + kSmallViews);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path page = dir / "a" / "scenes" / "can-teabox-apart";
+  ASSERT_TRUE(fs::exists(page / "index.html")) << r.out;
+  std::vector<std::string> layers = kFeatureLayers;
+  layers.push_back("3d-scene");
+  for (const std::string& layer : layers) {
+    for (const std::string& view : kViews) {
+      const fs::path f = page / "layers" / layer / (view + ".png");
+      const cv::Mat image = cv::imread(f.string());
+      ASSERT_FALSE(image.empty()) << f;
+      EXPECT_EQ(image.cols, 320) << f;
+      EXPECT_EQ(image.rows, 240) << f;
+    }
+    EXPECT_FALSE(fs::exists(page / "layers" / layer / "ring-3.png")) << layer;
+  }
+  const std::string html = Slurp(page / "index.html");
+  EXPECT_NE(html.find("layers/3d-texlets/ring-2.png"), std::string::npos);
+  EXPECT_NE(html.find("href=\"scene.glb\""), std::string::npos);
+  EXPECT_NE(html.find("OpenGL"), std::string::npos) << "the GL implementation is named";
+
+  Assimp::Importer importer;
+  const aiScene* s = importer.ReadFile((page / "scene.glb").string(), 0);
+  ASSERT_NE(s, nullptr) << importer.GetErrorString();
+  const aiNode* truth = Find(s->mRootNode, "True scene geometry");
+  ASSERT_NE(truth, nullptr);
+  EXPECT_EQ(truth->mNumChildren, 3u) << "the table and the two objects";
+  for (const char* name : {"table", "3D line segments", "Contours", "3D texlets", "Surflings",
+                           "Surfaces and boundaries", "Coplanar co-coloured contour pairs"}) {
+    const aiNode* n = Find(s->mRootNode, name);
+    ASSERT_NE(n, nullptr) << name;
+    EXPECT_GE(MeshesUnder(n), 1) << name;
+  }
+  EXPECT_GE(s->mNumMeshes, 9u);
+
+  // Same inputs, same bytes: the 3D views and the glTF file.
+  const auto r2 =
+      RunEcvgrasp("report " + Quote(scene) + " --out " + Quote(dir / "b") + kSmallViews);
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  const fs::path page2 = dir / "b" / "scenes" / "can-teabox-apart";
+  EXPECT_EQ(Slurp(page / "scene.glb"), Slurp(page2 / "scene.glb"));
+  for (const std::string& layer : layers) {
+    for (const std::string& view : kViews) {
+      const fs::path f = fs::path("layers") / layer / (view + ".png");
+      EXPECT_EQ(Slurp(page / f), Slurp(page2 / f)) << f;
+    }
+  }
+}
+
+TEST(Report3D, RealPairHas3DFeatureLayersButNoTrueGeometry) {
+  const fs::path dir = testing::ScratchDir();
+  const auto r =
+      RunEcvgrasp("render " + Quote(testing::ScenesDir() / "demo" / "single_lying.json") +
+                  " --out " + Quote(dir / "capture") + " --set render.spp=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path pair = dir / "capture";
+  const auto rep = RunEcvgrasp("report --left " + Quote(pair / "left.png") + " --right " +
+                               Quote(pair / "right.png") + " --calib " + Quote(pair / "calib.yml") +
+                               " --out " + Quote(dir / "report") + kSmallViews);
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const fs::path page = dir / "report" / "scenes" / "capture-left";
+  for (const std::string& layer : kFeatureLayers) {
+    EXPECT_TRUE(fs::exists(page / "layers" / layer / "ring-2.png")) << layer;
+  }
+  EXPECT_FALSE(fs::exists(page / "layers" / "3d-scene"));
+  Assimp::Importer importer;
+  const aiScene* s = importer.ReadFile((page / "scene.glb").string(), 0);
+  ASSERT_NE(s, nullptr) << importer.GetErrorString();
+  EXPECT_EQ(Find(s->mRootNode, "True scene geometry"), nullptr);
+  EXPECT_NE(Find(s->mRootNode, "3D texlets"), nullptr);
+}
+
+}  // namespace
+}  // namespace ecvgrasp
