@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-set(REPORT_ASSETS index.mustache scene.mustache style.css report.js)
+set(REPORT_ASSETS index.mustache scene.mustache style.css report.js table.js)
 set(REPORT_ASSET_PATHS)
 foreach(a ${REPORT_ASSETS})
   list(APPEND REPORT_ASSET_PATHS ${PROJECT_SOURCE_DIR}/report_templates/${a})

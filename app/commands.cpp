@@ -303,16 +303,19 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     }
     WriteScenePage(dir, page);
 
+    // A small JPEG: the index of a 256-scene suite loads 256 of them.
     cv::Mat thumb;
     cv::resize(frame.left, thumb, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
-    WritePng(dir / "thumb.png", thumb);
+    WriteJpeg(dir / "thumb.jpg", thumb, 80);
 
     IndexRow row;
     row.name = item.name;
     row.category = item.category;
     row.file = item.file;
     row.page = "scenes/" + slug + "/index.html";
-    row.thumb = "scenes/" + slug + "/thumb.png";
+    row.thumb = "scenes/" + slug + "/thumb.jpg";
+    row.thumb_width = thumb.cols;
+    row.thumb_height = thumb.rows;
     row.objects = static_cast<int>(item.objects.size());
     if (index.count_columns.empty()) {
       for (const auto& [name, value] : result.headline_counts) index.count_columns.push_back(name);

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <mustache.hpp>
+#include <set>
 
 #include "app/embedded_files.h"
 #include "app/version.h"
@@ -202,17 +203,31 @@ void WriteRawFiles(const fs::path& dir,
 }
 
 void WriteIndexPage(const fs::path& out, const IndexInput& in) {
+  // Shared by every page of the report, written once.
   fs::create_directories(out / "assets");
-  for (const char* asset : {"style.css", "report.js"}) {
+  for (const char* asset : {"style.css", "report.js", "table.js"}) {
     WriteTextFile(out / "assets" / asset, Embedded(asset));
   }
   nlohmann::json rows = nlohmann::json::array();
+  std::set<std::string> categories;
+  long total_objects = 0;
+  double total_seconds = 0;
+  std::vector<long> total_counts(in.count_columns.size(), 0);
   for (const IndexRow& r : in.rows) {
+    const std::string category = r.category.empty() ? "uncategorised" : r.category;
+    categories.insert(category);
+    total_objects += r.objects;
+    total_seconds += r.seconds;
+    for (size_t i = 0; i < r.counts.size() && i < total_counts.size(); ++i) {
+      total_counts[i] += r.counts[i];
+    }
     rows.push_back({{"name", r.name},
-                    {"category", r.category.empty() ? "uncategorised" : r.category},
+                    {"category", category},
                     {"file", r.file},
                     {"page", r.page},
                     {"thumb", r.thumb},
+                    {"thumb_width", r.thumb_width},
+                    {"thumb_height", r.thumb_height},
                     {"objects", r.objects},
                     {"counts", r.counts},
                     {"seconds", fmt::format("{:.1f}", r.seconds)}});
@@ -224,6 +239,10 @@ void WriteIndexPage(const fs::path& out, const IndexInput& in) {
                                {"command", in.command},
                                {"overrides", in.overrides.empty() ? "none" : in.overrides},
                                {"count_columns", in.count_columns},
+                               {"categories", categories},
+                               {"total_objects", total_objects},
+                               {"total_counts", total_counts},
+                               {"total_seconds", fmt::format("{:.1f}", total_seconds)},
                                {"scenes", rows}};
   WriteTextFile(out / "index.html", RenderTemplate("index.mustache", data));
 }

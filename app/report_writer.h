@@ -53,6 +53,7 @@ void WriteRawFiles(const std::filesystem::path& dir,
 
 struct IndexRow {
   std::string name, category, file, page, thumb;
+  int thumb_width = 0, thumb_height = 0;  // px, so the page lays out before thumbnails load
   int objects = 0;
   std::vector<long> counts;  // one per IndexInput::count_columns
   double seconds = 0;
@@ -67,7 +68,8 @@ struct IndexInput {
   std::vector<IndexRow> rows;
 };
 
-// Writes <out>/index.html and <out>/assets/ (CSS, JS).
+// Writes <out>/index.html (a sortable, filterable scene table with totals; thumbnails load
+// lazily) and <out>/assets/ (CSS, JS), the assets every page of the report shares.
 void WriteIndexPage(const std::filesystem::path& out, const IndexInput& in);
 
 // Renders an embedded template with `data`; throws WorkError on template errors.

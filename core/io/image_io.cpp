@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -291,24 +292,46 @@ cv::Mat ReadColourImage(const std::filesystem::path& file, const std::string& fi
   return image;
 }
 
-void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
-  // Encoded in memory and written here: libpng reports a failed write on stderr itself ("libpng
-  // error: ..."), a second line beside ours; in memory it cannot fail that way, and the write's
-  // own error (a full disk) gets our one line.
-  std::vector<unsigned char> png;
+namespace {
+
+// Encoded in memory and written here: libpng reports a failed write on stderr itself ("libpng
+// error: ..."), a second line beside ours; in memory it cannot fail that way, and the write's
+// own error (a full disk) gets our one line.
+void WriteEncoded(const std::filesystem::path& file, const char* ext, const char* format,
+                  const cv::Mat& image, const std::vector<int>& params) {
+  std::vector<unsigned char> bytes;
   try {
-    if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 6})) {
-      throw WorkError(fmt::format("{}: cannot encode PNG", file.string()));
+    if (!cv::imencode(ext, image, bytes, params)) {
+      throw WorkError(fmt::format("{}: cannot encode {}", file.string(), format));
     }
   } catch (const cv::Exception& e) {
-    throw WorkError(fmt::format("{}: cannot encode PNG: {}", file.string(), e.what()));
+    throw WorkError(fmt::format("{}: cannot encode {}: {}", file.string(), format, e.what()));
   }
   std::ofstream out(file, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   out.close();
   if (!out) {
-    throw WorkError(fmt::format("{}: cannot write PNG ({})", file.string(), std::strerror(errno)));
+    throw WorkError(
+        fmt::format("{}: cannot write {} ({})", file.string(), format, std::strerror(errno)));
   }
+}
+
+}  // namespace
+
+void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
+  WriteEncoded(file, ".png", "PNG", image, {cv::IMWRITE_PNG_COMPRESSION, 6});
+}
+
+void WriteJpeg(const std::filesystem::path& file, const cv::Mat& image, int quality) {
+  WriteEncoded(
+      file, ".jpg", "JPEG", image,
+      {cv::IMWRITE_JPEG_QUALITY, std::clamp(quality, 1, 100), cv::IMWRITE_JPEG_OPTIMIZE, 1});
+}
+
+void WriteWebp(const std::filesystem::path& file, const cv::Mat& image, int quality) {
+  WriteEncoded(file, ".webp", "WebP", image,
+               {cv::IMWRITE_WEBP_QUALITY, std::clamp(quality, 1, 101)});
 }
 
 void WriteFloatTiff(const std::filesystem::path& file, const cv::Mat& image) {

@@ -43,6 +43,10 @@ cv::Mat ReadColourImage(const std::filesystem::path& file, const std::string& fi
 
 // PNG writer (8- or 16-bit, 1 or 3 channels); throws WorkError on failure.
 void WritePng(const std::filesystem::path& file, const cv::Mat& image);
+// Lossy 8-bit writers for the report's thumbnails and animation frames (quality 1-100; WebP
+// 101 = lossless); byte-reproducible for the same image. Throw WorkError on failure.
+void WriteJpeg(const std::filesystem::path& file, const cv::Mat& image, int quality = 85);
+void WriteWebp(const std::filesystem::path& file, const cv::Mat& image, int quality = 80);
 
 // 32-bit float TIFF with 1 or 3 channels, written with libtiff so the channel order in the file
 // is the Mat's channel order (channel 0 first), uncompressed, byte-reproducible.

@@ -9,7 +9,10 @@ namespace ecvgrasp {
 // sibling folder and Commit() renames it onto the final path. An existing final folder is
 // replaced only when it is empty or was written by ecvgrasp (it holds the marker file
 // kOutputMarker); anything else is refused up front, so a mistyped --out never deletes a user's
-// folder. If the object dies uncommitted, the temporary folder is removed.
+// folder. If the object dies uncommitted, the temporary folder is removed. Commit() swaps a
+// previous output for the new one in one rename (RENAME_EXCHANGE), so an interrupted command,
+// even one killed outright, leaves the previous output intact; the staging folder a killed
+// process leaves behind is removed by the next command writing to the same path.
 inline constexpr const char* kOutputMarker = ".ecvgrasp-output";
 
 class StagedOutputDir {

@@ -6,7 +6,8 @@ find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR NAMES GL/osmesa.h REQUIRED)
 ecvgrasp_library(ecv_render_osmesa
                  SOURCES gl_context.cpp draw_list.cpp views.cpp inspection_renderer.cpp
-                         layers_3d.cpp gltf_export.cpp report_views.cpp
-                 DEPS ecv_scene ecv_geometry ecv_edges ecv_texture ecv_overlay_util assimp::assimp fmt::fmt
+                         layers_3d.cpp gltf_export.cpp report_views.cpp hand_drawing.cpp
+                 DEPS ecv_scene ecv_geometry ecv_edges ecv_texture ecv_hand ecv_overlay_util assimp::assimp
+                      fmt::fmt
                       ${OpenCV_LIBS} ${OSMESA_LIBRARY})
 target_include_directories(ecv_render_osmesa SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})

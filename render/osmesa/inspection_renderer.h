@@ -28,8 +28,10 @@ struct InspectionRenderOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("samples", samples, "MSAA samples per pixel of the 3D views (1 = aliased)");
-    v("feature_offset_mm", feature_offset_mm, "mm, features drawn nearer than true surfaces");
+    v("samples", samples,
+      "samples: MSAA samples per pixel of the 3D views, 1 = aliased; in [1, 64]");
+    v("feature_offset_mm", feature_offset_mm,
+      "mm: features drawn this much nearer the camera than true surfaces; in [0, 100]");
   }
   void Check() const;  // throws InputError naming "inspect.<field>"
 };

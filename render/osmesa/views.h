@@ -30,12 +30,12 @@ struct InspectionViewOptions {
 
   template <class V>
   void Visit(V&& v) {
-    v("width", width, "px, width of every 3D view");
-    v("ring_views", ring_views, "number of ring viewpoints around the scene");
-    v("elevation_deg", elevation_deg, "deg, ring elevation above the table plane");
-    v("fov_deg", fov_deg, "deg, horizontal field of view of the ring cameras");
-    v("margin", margin, "framing margin around the focus sphere (>= 1)");
-    v("min_radius", min_radius, "m, smallest focus sphere");
+    v("width", width, "px: width of every 3D view; in [16, 4096]");
+    v("ring_views", ring_views, "count: ring viewpoints around the scene; in [0, 72]");
+    v("elevation_deg", elevation_deg, "deg: ring elevation above the table plane; in (0, 90)");
+    v("fov_deg", fov_deg, "deg: horizontal field of view of the ring cameras; in (5, 150)");
+    v("margin", margin, "factor: framing margin around the focus sphere; in [1, 10)");
+    v("min_radius", min_radius, "m: radius of the smallest focus sphere; in (0, 10)");
   }
   void Check() const;  // throws InputError naming "views.<field>"
 };

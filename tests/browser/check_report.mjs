@@ -69,17 +69,27 @@ async function shot(name, locator) {
   else await page.screenshot({ path: file });
 }
 
-// The visible image of the active layer once it has loaded: its src and the view's pixels.
-async function visibleLayer(id) {
+// The visible image of the active layer once it has loaded: its file's hash and, when
+// `screen`, a screenshot of the layer view (what the user sees; slower, so taken only for a few
+// steps).
+async function visibleLayer(id, screen) {
   const sel = `#layer-${id}.active img:not([hidden])`;
   const ok = await page.waitForFunction((q) => {
     const el = document.querySelector(q);
     return el && el.complete && el.naturalWidth > 0;
   }, sel, { timeout: 10000 }).catch(() => null);
   if (!ok) return null;
-  const src = await page.$eval(sel, (i) => i.getAttribute('src'));
-  const pixels = await page.locator('.layer-view').screenshot();
-  return { src, pixels };
+  const src = await page.$eval(sel, (i) => i.src);
+  const file = src.startsWith('file://') ? fileURLToPath(src) : '';
+  const hash = file && fs.existsSync(file) ? sha1(file) : src;
+  const pixels = screen ? await page.locator('.layer-view').screenshot() : null;
+  return { src, hash, pixels };
+}
+// `b` shows something else than `a`: another file with other pixels (and on screen, when both
+// were captured).
+function changed(a, b) {
+  if (!a || !b || a.src === b.src || a.hash === b.hash) return false;
+  return !(a.pixels && b.pixels && a.pixels.equals(b.pixels));
 }
 
 async function brokenImages() {
@@ -133,6 +143,30 @@ const countLine = await page.textContent('header .sub').catch(() => '');
 const stated = /(\d+) scene\(s\)/.exec(countLine || '');
 if (!stated) problems.push('index: no "N scene(s)" count in its header');
 else if (Number(stated[1]) !== links.length) problems.push(`index says ${stated[1]} scene(s) but lists ${links.length}`);
+// The scene table filters and sorts: a scene's name leaves only rows containing it; a numeric
+// column sorts its rows.
+if (await page.$('[data-filter-table="scenes"][data-filter-text]')) {
+  const names = await page.$$eval('#scenes tbody tr td:nth-child(2) a', (as) => as.map((a) => a.textContent));
+  if (names.length > 0) {
+    await page.fill('[data-filter-table="scenes"][data-filter-text]', names[0]);
+    const visible = await page.$$eval('#scenes tbody tr:not([hidden])', (rs) => rs.map((r) => r.textContent));
+    if (visible.length === 0 || !visible.every((t) => t.includes(names[0]))) {
+      problems.push(`index: filtering by "${names[0]}" leaves ${visible.length} row(s), not only that scene's`);
+    }
+    const counted = await page.textContent('[data-count-table="scenes"]');
+    if (Number(counted) !== visible.length) problems.push(`index: the row count says ${counted}, ${visible.length} shown`);
+    await page.fill('[data-filter-table="scenes"][data-filter-text]', '');
+  }
+  const timeHeader = page.locator('#scenes thead th', { hasText: 'Time (s)' });
+  if (await timeHeader.count() === 1) {
+    await timeHeader.click();
+    const times = await page.$$eval('#scenes tbody tr', (rs) => rs.map((r) => parseFloat(r.cells[r.cells.length - 1].textContent)));
+    if (!times.every((t, i) => i === 0 || times[i - 1] <= t)) problems.push(`index: sorting by time gives ${times.join(', ')}`);
+  } else {
+    problems.push('index: no sortable Time (s) column');
+  }
+  await shot('index-sorted');
+}
 if (expectLiteral) {
   const text = await page.textContent('#scenes');
   if (!text.includes(expectLiteral)) problems.push(`index: literal text not shown in the scene table: ${expectLiteral}`);
@@ -155,28 +189,30 @@ for (const link of links) {
   if (buttons.length === 0) problems.push(`${link}: no layer buttons`);
   let previous = null;
   const layers3d = [];
-  for (const b of buttons) {
+  for (const [k, b] of buttons.entries()) {
     const id = await b.getAttribute('data-layer');
     await b.click();
-    const seen = await visibleLayer(id);
+    const is3d = (await page.$(`#layer-${id}.layer-3d`)) !== null;
+    // On screen for the first switches and the first switch to a 3D layer.
+    const seen = await visibleLayer(id, k < 3 || (is3d && layers3d.length === 0));
     if (!seen) {
       problems.push(`${link}: layer ${id} not shown or its image did not load`);
       continue;
     }
     layersChecked++;
-    if (previous && previous.pixels.equals(seen.pixels)) {
+    if (previous && !changed(previous, seen)) {
       problems.push(`${link}: switching to layer ${id} left the visible image unchanged`);
     }
     previous = seen;
-    if (await page.$(`#layer-${id}.layer-3d`)) layers3d.push(id);
+    if (is3d) layers3d.push(id);
   }
   // 3D layers: stepping the view (button, key, drag) changes the image; the view is shared.
   for (const [k, id] of layers3d.entries()) {
     await page.click(`[data-layer="${id}"]`);
-    const before = await visibleLayer(id);
+    const before = await visibleLayer(id, k === 0);
     await page.click(`#layer-${id} [data-step="1"]`);
-    const after = await visibleLayer(id);
-    if (!before || !after || before.src === after.src || before.pixels.equals(after.pixels)) {
+    const after = await visibleLayer(id, k === 0);
+    if (!changed(before, after)) {
       problems.push(`${link}: stepping the 3D view of ${id} did not change the image`);
     } else {
       viewsStepped++;
@@ -185,15 +221,15 @@ for (const link of links) {
       await page.locator(`#layer-${id} .view-controls`).scrollIntoViewIfNeeded();
       await shot(`${id}-view`, page.locator('#layers'));
       await page.keyboard.press('ArrowRight');
-      const keyed = await visibleLayer(id);
-      if (!keyed || keyed.src === after?.src) problems.push(`${link}: ArrowRight did not step the view of ${id}`);
+      const keyed = await visibleLayer(id, false);
+      if (!changed(after, keyed)) problems.push(`${link}: ArrowRight did not step the view of ${id}`);
       const box = await page.locator(`#layer-${id} .view-stage`).boundingBox();
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
       await page.mouse.down();
       await page.mouse.move(box.x + box.width / 2 - 100, box.y + box.height / 2, { steps: 8 });
       await page.mouse.up();
-      const dragged = await visibleLayer(id);
-      if (!dragged || dragged.src === keyed?.src) problems.push(`${link}: dragging did not turn the view of ${id}`);
+      const dragged = await visibleLayer(id, false);
+      if (!changed(keyed, dragged)) problems.push(`${link}: dragging did not turn the view of ${id}`);
       await shot(`${id}-dragged`, page.locator('#layers'));
     }
   }
@@ -205,7 +241,7 @@ for (const link of links) {
     await page.click(`[data-layer="${b}"]`);
     const ib = await page.textContent(`#layer-${b} .view-index`);
     if (ia !== ib) problems.push(`${link}: 3D view not kept between layers (${a} at ${ia}, ${b} at ${ib})`);
-    await visibleLayer(b);
+    await visibleLayer(b, false);
     await page.locator(`#layer-${b} .view-controls`).scrollIntoViewIfNeeded();
     await shot(`${b}-same-view`, page.locator('#layers'));
   }
