@@ -7,7 +7,9 @@ find_path(OSMESA_INCLUDE_DIR NAMES GL/osmesa.h REQUIRED)
 ecvgrasp_library(ecv_render_osmesa
                  SOURCES gl_context.cpp draw_list.cpp views.cpp inspection_renderer.cpp
                          layers_3d.cpp gltf_export.cpp report_views.cpp hand_drawing.cpp
-                 DEPS ecv_scene ecv_geometry ecv_edges ecv_texture ecv_hand ecv_overlay_util assimp::assimp
+                         grasp_drawing.cpp trial_animation.cpp
+                 DEPS ecv_scene ecv_geometry ecv_edges ecv_texture ecv_hand ecv_grasp ecv_overlay_util
+                      ecv_overlay_grasp assimp::assimp
                       fmt::fmt
                       ${OpenCV_LIBS} ${OSMESA_LIBRARY})
 target_include_directories(ecv_render_osmesa SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})

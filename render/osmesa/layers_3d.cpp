@@ -18,15 +18,15 @@ const Rgba kGrey(0.35f, 0.35f, 0.37f, 1.0f);
 const Rgba kTableGrey(0.45f, 0.45f, 0.45f, 1.0f);
 const Rgba kDark(0.03f, 0.03f, 0.03f, 1.0f);
 
-Eigen::Vector3f PartColour(const MeshPart& part) {
+}  // namespace
+
+Eigen::Vector3f MeanColour(const MeshPart& part) {
   if (part.material.texture && !part.material.texture->empty()) {
     const cv::Scalar m = cv::mean(*part.material.texture);  // RGB order (scene.h)
     return {static_cast<float>(m[0]), static_cast<float>(m[1]), static_cast<float>(m[2])};
   }
   return part.material.albedo;
 }
-
-}  // namespace
 
 Rgba RgbaFromBgr(double b, double g, double r, float alpha) {
   return {SrgbToLinear(static_cast<float>(r / 255.0)), SrgbToLinear(static_cast<float>(g / 255.0)),
@@ -35,12 +35,12 @@ Rgba RgbaFromBgr(double b, double g, double r, float alpha) {
 
 void AddSceneGeometry(const Scene& scene, DrawList& draw, float alpha) {
   const TriangleStyle context{/*lit=*/true, /*context=*/true};
-  const Eigen::Vector3f table = PartColour(scene.table.part);
+  const Eigen::Vector3f table = MeanColour(scene.table.part);
   draw.AddMesh(scene.table.part.mesh, Eigen::Isometry3d::Identity(),
                Rgba(table.x(), table.y(), table.z(), alpha), context);
   for (const SceneObject& o : scene.objects) {
     for (const MeshPart& part : o.parts) {
-      const Eigen::Vector3f c = PartColour(part);
+      const Eigen::Vector3f c = MeanColour(part);
       draw.AddMesh(part.mesh, o.world_from_object, Rgba(c.x(), c.y(), c.z(), alpha), context);
     }
   }
@@ -69,7 +69,7 @@ Layer3D SceneLayer3D(const Scene& scene) {
   AddSceneGeometry(scene, layer.draw);
   ExportNode table;
   table.name = "table";
-  const Eigen::Vector3f t = PartColour(scene.table.part);
+  const Eigen::Vector3f t = MeanColour(scene.table.part);
   table.draw.AddMesh(scene.table.part.mesh, Eigen::Isometry3d::Identity(), Opaque(t));
   layer.export_parts.push_back(std::move(table));
   for (const SceneObject& o : scene.objects) {
@@ -77,7 +77,7 @@ Layer3D SceneLayer3D(const Scene& scene) {
     node.name = o.name;
     node.parent_from_node = o.world_from_object;
     for (const MeshPart& part : o.parts) {
-      node.draw.AddMesh(part.mesh, Eigen::Isometry3d::Identity(), Opaque(PartColour(part)));
+      node.draw.AddMesh(part.mesh, Eigen::Isometry3d::Identity(), Opaque(MeanColour(part)));
     }
     layer.export_parts.push_back(std::move(node));
   }

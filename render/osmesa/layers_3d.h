@@ -19,6 +19,9 @@
 
 namespace ecvgrasp {
 
+// A part's colour as the 3D views show it: its texture's mean, else its albedo (linear RGB).
+Eigen::Vector3f MeanColour(const MeshPart& part);
+
 // The scene's objects (each part in its albedo, or its texture's mean colour) and the table, lit,
 // as context geometry. `alpha` < 1 draws them see-through.
 void AddSceneGeometry(const Scene& scene, DrawList& draw, float alpha = 1.0f);

@@ -30,6 +30,12 @@ void InspectionViewOptions::Check() const {
   if (!(min_radius > 0 && min_radius < 10)) {
     fail("min_radius", fmt::format("must be in (0, 10) m, got {}", min_radius));
   }
+  if (picture_width < 16 || picture_width > 1024) {
+    fail("picture_width", fmt::format("must be in [16, 1024] px, got {}", picture_width));
+  }
+  if (animation_frames < 2 || animation_frames > 120) {
+    fail("animation_frames", fmt::format("must be in [2, 120], got {}", animation_frames));
+  }
 }
 
 PinholeCamera ScaledCamera(const PinholeCamera& camera, int width, int height) {
@@ -51,6 +57,12 @@ Eigen::Isometry3d ViewWorldFromCam(const StereoRig& rig) {
   return rig.world_from_cam ? *rig.world_from_cam : Eigen::Isometry3d::Identity();
 }
 
+Eigen::Vector3d ViewUp(const StereoRig& rig) {
+  if (rig.world_from_cam) return Eigen::Vector3d::UnitZ();
+  return rig.table_plane_in_cam ? Eigen::Vector3d(rig.table_plane_in_cam->head<3>().normalized())
+                                : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
+}
+
 std::vector<InspectionView> MakeInspectionViews(const StereoRig& rig,
                                                 const Eigen::AlignedBox3d& focus_in_world,
                                                 const InspectionViewOptions& options) {
@@ -63,11 +75,7 @@ std::vector<InspectionView> MakeInspectionViews(const StereoRig& rig,
   views.push_back(
       {"camera", "Left camera", ScaledCamera(rig.camera, width, height), world_from_cam});
 
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  if (!rig.world_from_cam) {
-    up = rig.table_plane_in_cam ? Eigen::Vector3d(rig.table_plane_in_cam->head<3>().normalized())
-                                : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
-  }
+  const Eigen::Vector3d up = ViewUp(rig);
   Eigen::Vector3d centre = world_from_cam * Eigen::Vector3d(0, 0, 0.7);  // nothing to focus on
   double radius = options.min_radius;
   if (!focus_in_world.isEmpty()) {

@@ -27,6 +27,8 @@ struct InspectionViewOptions {
   double fov_deg = 45;        // horizontal field of view of the ring cameras, (5, 150)
   double margin = 1.2;        // the focus sphere's radius times this fits the narrower side
   double min_radius = 0.08;   // m, smallest focus sphere (a nearly empty scene)
+  int picture_width = 320;    // px: a grasp's side view and its trial animation's frames
+  int animation_frames = 16;  // frames of a trial animation, spread evenly over its time
 
   template <class V>
   void Visit(V&& v) {
@@ -36,6 +38,10 @@ struct InspectionViewOptions {
     v("fov_deg", fov_deg, "deg: horizontal field of view of the ring cameras; in (5, 150)");
     v("margin", margin, "factor: framing margin around the focus sphere; in [1, 10)");
     v("min_radius", min_radius, "m: radius of the smallest focus sphere; in (0, 10)");
+    v("picture_width", picture_width,
+      "px: width of a grasp's side view and of its trial animation frames; in [16, 1024]");
+    v("animation_frames", animation_frames,
+      "count: frames of each trial animation, spread over the trial; in [2, 120]");
   }
   void Check() const;  // throws InputError naming "views.<field>"
 };
@@ -52,6 +58,10 @@ PinholeCamera ScaledCamera(const PinholeCamera& camera, int width, int height);
 std::vector<InspectionView> MakeInspectionViews(const StereoRig& rig,
                                                 const Eigen::AlignedBox3d& focus_in_world,
                                                 const InspectionViewOptions& options);
+
+// The up direction of the views' world frame: world +z, else the table plane's normal, else the
+// left camera's -y.
+Eigen::Vector3d ViewUp(const StereoRig& rig);
 
 // world_from_cam of the rig as the views use it (identity when the rig has no world pose).
 Eigen::Isometry3d ViewWorldFromCam(const StereoRig& rig);

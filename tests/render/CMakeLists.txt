@@ -11,6 +11,6 @@ ecvgrasp_test(render_embree_test
 
 ecvgrasp_test(render_osmesa_test
               SOURCES inspection_renderer_test.cpp layers_3d_test.cpp gltf_export_test.cpp
-                      hand_drawing_test.cpp
+                      hand_drawing_test.cpp grasp_drawing_test.cpp trial_animation_test.cpp
               DEPS ecv_render_osmesa ecv_render_embree ecv_render_test_scenes ecv_scene ecv_io
                    assimp::assimp)
