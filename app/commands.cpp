@@ -294,6 +294,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     page.raw_files = std::move(result.raw_files);
     page.tables = std::move(result.tables);
     page.page_data = std::move(result.page_data);
+    page.pictures = std::move(result.pictures);
     page.options = PipelineOptionsToJson(options);
     page.option_catalogue = OptionCatalogue(options);
     page.gl_renderer = result.gl_renderer;
@@ -322,6 +323,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     }
     for (const auto& [name, value] : result.headline_counts) row.counts.push_back(value);
     row.seconds = SecondsSince(t0);
+    row.bytes = FolderBytes(dir);
     index.rows.push_back(std::move(row));
   }
   WriteIndexPage(staged.path(), index);

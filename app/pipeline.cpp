@@ -10,6 +10,29 @@
 #include "render/osmesa/report_views.h"
 
 namespace ecvgrasp {
+namespace {
+
+// Every frame of `p` side by side in one image.
+ReportPictures RenderPictures(const RowPictures3D& p, InspectionRenderer& renderer) {
+  ReportPictures out;
+  out.key = p.key;
+  out.id = p.id;
+  out.title = p.title;
+  out.caption = p.caption;
+  out.frame_count = p.frame_count;
+  out.frame_width = p.view.camera.width;
+  out.frame_height = p.view.camera.height;
+  out.frame_labels = p.frame_labels;
+  out.frame_seconds = p.frame_seconds;
+  out.strip.create(out.frame_height, out.frame_width * p.frame_count, CV_8UC3);
+  for (int k = 0; k < p.frame_count; ++k) {
+    const cv::Mat image = renderer.Render(p.frame(k), p.view);
+    image.copyTo(out.strip(cv::Rect(k * out.frame_width, 0, out.frame_width, out.frame_height)));
+  }
+  return out;
+}
+
+}  // namespace
 
 PipelineOptions MakePipelineOptions(const std::vector<std::string>& set) {
   std::vector<OptionOverride> overrides;
@@ -65,6 +88,7 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
   AnalysisResult result;
   PipelineState state(frame, scene);
   std::vector<Layer3D> layers_3d;
+  std::vector<RowPictures3D> pictures_3d;
   std::vector<std::pair<std::string, std::string>> timing_rows;
   for (const PipelineStage& stage : PipelineStages()) {
     if (stage.run) {
@@ -98,9 +122,16 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
       for (auto& d : stage.page_data(state)) result.page_data.push_back(std::move(d));
     }
     if (draw_layers && stage.layers_3d) {
-      for (Layer3D& l : stage.layers_3d(state)) layers_3d.push_back(std::move(l));
+      for (Layer3D& l : stage.layers_3d(options, state)) layers_3d.push_back(std::move(l));
+    }
+    if (draw_layers && stage.pictures_3d) {
+      for (RowPictures3D& p : stage.pictures_3d(options, state))
+        pictures_3d.push_back(std::move(p));
     }
   }
+  std::optional<InspectionRenderer> renderer;
+  if (draw_layers && (!layers_3d.empty() || !pictures_3d.empty()))
+    renderer.emplace(options.inspect);
   if (draw_layers && !layers_3d.empty()) {
     // 3D layers after every 2D one, each from the left camera and a ring around the objects.
     std::vector<std::pair<std::string, double>> ms;
@@ -110,15 +141,28 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     const std::vector<InspectionView> views = MakeInspectionViews(frame.rig, focus, options.views);
     DrawList backdrop;
     if (scene) AddSceneBackdrop(*scene, backdrop);
-    InspectionRenderer renderer(options.inspect);
-    for (ReportLayer& l : RenderReportLayers3D(layers_3d, backdrop, views, renderer)) {
+    for (ReportLayer& l : RenderReportLayers3D(layers_3d, backdrop, views, *renderer)) {
       result.layers.push_back(std::move(l));
     }
     result.content_3d = ExportTree(scene ? scene->name : "scene", layers_3d);
-    result.gl_renderer = renderer.gl_description();
+    result.gl_renderer = renderer->gl_description();
     timer.Done("3D views");
     timing_rows.push_back(
         {fmt::format("3D views: {} layers x {} views (ms)", layers_3d.size(), views.size()),
+         fmt::format("{:.0f}", ms.back().second)});
+  }
+  if (!pictures_3d.empty()) {
+    // The tables' rows: stills and animations from their own views.
+    std::vector<std::pair<std::string, double>> ms;
+    StageTimer timer(ms);
+    long frames = 0;
+    for (const RowPictures3D& p : pictures_3d) {
+      result.pictures.push_back(RenderPictures(p, *renderer));
+      frames += p.frame_count;
+    }
+    timer.Done("pictures");
+    timing_rows.push_back(
+        {fmt::format("3D pictures: {} ({} frames) (ms)", pictures_3d.size(), frames),
          fmt::format("{:.0f}", ms.back().second)});
   }
   for (auto& row : timing_rows) result.summary.push_back(std::move(row));

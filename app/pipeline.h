@@ -87,6 +87,21 @@ struct StageCount {
   std::string headline = {};
 };
 
+// Pictures of a table row (ReportTable::row_keys) drawn by the OSMesa renderer from one view:
+// a still when frame_count is 1, else an animation. `frame(k)` gives frame k's draw list (made
+// on demand: a trial's frames share the scene's meshes).
+struct RowPictures3D {
+  std::string key;      // the rows' key, e.g. "grasp-12"
+  std::string id;       // file stem, [a-z0-9-], e.g. "grasp-12-side"
+  std::string title;    // shown to the user
+  std::string caption;  // what it shows
+  InspectionView view;
+  int frame_count = 1;
+  std::function<DrawList(int)> frame;
+  std::vector<std::string> frame_labels = {};  // per frame (animations)
+  double frame_seconds = 0;                    // s between frames when played
+};
+
 struct PipelineStage {
   std::string name;  // progress messages and timing rows ("edges: matching (ms)")
   // Runs the stage on `state`, filling its result; appends its steps' wall-clock ms.
@@ -98,7 +113,7 @@ struct PipelineStage {
   std::vector<ReportLayer> (*layers)(const PipelineState&) = nullptr;
   // The stage's 3D layers (world frame of ViewWorldFromCam): rendered from every view of the
   // report and exported to the scene's glTF file.
-  std::vector<Layer3D> (*layers_3d)(const PipelineState&) = nullptr;
+  std::vector<Layer3D> (*layers_3d)(const PipelineOptions&, const PipelineState&) = nullptr;
   std::vector<StageCount> (*counts)(const PipelineState&) = nullptr;
   // Files written beside hierarchy.json: (file name, content).
   std::vector<std::pair<std::string, nlohmann::json>> (*files)(const PipelineState&) = nullptr;
@@ -110,6 +125,8 @@ struct PipelineStage {
   // Data for the scene page's scripts (report only): (name, JSON), written as <name>.js beside
   // the page, which sets window.ECVGRASP_DATA[name] (a file:// page cannot fetch JSON).
   std::vector<std::pair<std::string, nlohmann::json>> (*page_data)(const PipelineState&) = nullptr;
+  // Pictures of its tables' rows (views options size them): rendered after the 3D layers.
+  std::vector<RowPictures3D> (*pictures_3d)(const PipelineOptions&, const PipelineState&) = nullptr;
 };
 
 // Every stage, in run order (app/stages/stages.cpp).
@@ -125,6 +142,7 @@ struct AnalysisResult {
   std::vector<ReportTable> tables;                             // scene page tables
   // Data of the scene page's scripts (PipelineStage::page_data).
   std::vector<std::pair<std::string, nlohmann::json>> page_data;
+  std::vector<ReportPictures> pictures;                        // of the tables' rows
   ExportNode content_3d;    // every stage's 3D layers, for the glTF export (when drawn)
   std::string gl_renderer;  // the OpenGL implementation that drew the 3D views
 };

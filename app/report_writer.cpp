@@ -11,6 +11,7 @@
 #include "core/common/errors.h"
 #include "core/io/image_io.h"
 #include "core/io/json_file.h"
+#include "core/io/output_dir.h"
 
 namespace ecvgrasp {
 namespace fs = std::filesystem;
@@ -139,14 +140,57 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
         }
         cells.push_back(cell);
       }
-      rows.push_back({{"cells", cells}});
+      nlohmann::json row = {{"cells", cells}};
+      if (r < t.row_keys.size() && !t.row_keys[r].empty()) row["key"] = t.row_keys[r];
+      rows.push_back(row);
+    }
+    // Filter menus: each filtered column's distinct values, sorted.
+    nlohmann::json filters = nlohmann::json::array();
+    for (int c : t.filter_columns) {
+      std::set<std::string> values;
+      for (const auto& row : t.rows) {
+        if (c >= 0 && static_cast<size_t>(c) < row.size()) values.insert(row[c]);
+      }
+      if (c < 0 || static_cast<size_t>(c) >= t.columns.size()) continue;
+      filters.push_back({{"column", c}, {"name", t.columns[c]}, {"values", values}});
     }
     tables.push_back({{"id", t.id},
                       {"title", t.title},
                       {"caption", t.caption},
                       {"columns", columns},
                       {"rows", rows},
+                      {"filters", filters},
+                      {"has_filters", !filters.empty()},
+                      {"row_count", static_cast<long long>(t.rows.size())},
                       {"empty", t.rows.empty()}});
+  }
+  // Row pictures, grouped by key in first-seen order (a grasp's side view, then its trial).
+  nlohmann::json selections = nlohmann::json::array();
+  if (!in.pictures.empty()) fs::create_directories(dir / "pictures");
+  for (const ReportPictures& p : in.pictures) {
+    const std::string file = "pictures/" + p.id + ".jpg";
+    WriteJpeg(dir / file, p.strip, 80);
+    std::string labels;
+    for (size_t i = 0; i < p.frame_labels.size(); ++i) labels += (i ? "|" : "") + p.frame_labels[i];
+    const nlohmann::json picture = {{"id", p.id},
+                                    {"title", p.title},
+                                    {"caption", p.caption},
+                                    {"file", file},
+                                    {"animated", p.frame_count > 1},
+                                    {"frame_count", p.frame_count},
+                                    {"last_frame", p.frame_count - 1},
+                                    {"frame_width", p.frame_width},
+                                    {"frame_height", p.frame_height},
+                                    {"strip_width", p.frame_width * p.frame_count},
+                                    {"frame_ms", static_cast<long long>(p.frame_seconds * 1000)},
+                                    {"labels", labels}};
+    auto it = std::find_if(selections.begin(), selections.end(),
+                           [&](const nlohmann::json& s) { return s["key"] == p.key; });
+    if (it == selections.end()) {
+      selections.push_back({{"key", p.key}, {"pictures", nlohmann::json::array()}});
+      it = selections.end() - 1;
+    }
+    (*it)["pictures"].push_back(picture);
   }
   nlohmann::json files = nlohmann::json::array();
   for (const auto& [name, content] : in.files) {
@@ -179,6 +223,8 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
       {"branches", branches},
       {"summary", summary},
       {"tables", tables},
+      {"selections", selections},
+      {"has_selections", !selections.empty()},
       {"files", files},
       {"option_stages", in.option_catalogue},
       {"warnings", in.warnings},
@@ -212,12 +258,14 @@ void WriteIndexPage(const fs::path& out, const IndexInput& in) {
   std::set<std::string> categories;
   long total_objects = 0;
   double total_seconds = 0;
+  std::uintmax_t total_bytes = 0;
   std::vector<long> total_counts(in.count_columns.size(), 0);
   for (const IndexRow& r : in.rows) {
     const std::string category = r.category.empty() ? "uncategorised" : r.category;
     categories.insert(category);
     total_objects += r.objects;
     total_seconds += r.seconds;
+    total_bytes += r.bytes;
     for (size_t i = 0; i < r.counts.size() && i < total_counts.size(); ++i) {
       total_counts[i] += r.counts[i];
     }
@@ -230,20 +278,24 @@ void WriteIndexPage(const fs::path& out, const IndexInput& in) {
                     {"thumb_height", r.thumb_height},
                     {"objects", r.objects},
                     {"counts", r.counts},
-                    {"seconds", fmt::format("{:.1f}", r.seconds)}});
+                    {"seconds", fmt::format("{:.1f}", r.seconds)},
+                    {"megabytes", fmt::format("{:.2f}", r.bytes / 1e6)}});
   }
-  const nlohmann::json data = {{"title", in.title},
-                               {"version", kVersion},
-                               {"scene_count", static_cast<long long>(in.rows.size())},
-                               {"seed", in.seed},
-                               {"command", in.command},
-                               {"overrides", in.overrides.empty() ? "none" : in.overrides},
-                               {"count_columns", in.count_columns},
-                               {"categories", categories},
-                               {"total_objects", total_objects},
-                               {"total_counts", total_counts},
-                               {"total_seconds", fmt::format("{:.1f}", total_seconds)},
-                               {"scenes", rows}};
+  const nlohmann::json data = {
+      {"title", in.title},
+      {"version", kVersion},
+      {"scene_count", static_cast<long long>(in.rows.size())},
+      {"seed", in.seed},
+      {"command", in.command},
+      {"overrides", in.overrides.empty() ? "none" : in.overrides},
+      {"count_columns", in.count_columns},
+      {"categories", categories},
+      {"total_objects", total_objects},
+      {"total_counts", total_counts},
+      {"total_seconds", fmt::format("{:.1f}", total_seconds)},
+      {"total_megabytes", fmt::format("{:.2f}", total_bytes / 1e6)},
+      {"assets_kilobytes", fmt::format("{:.0f}", FolderBytes(out / "assets") / 1e3)},
+      {"scenes", rows}};
   WriteTextFile(out / "index.html", RenderTemplate("index.mustache", data));
 }
 

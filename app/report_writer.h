@@ -3,6 +3,7 @@
 // the template engine, so strings from scene files can never inject markup).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -39,6 +40,7 @@ struct ScenePageInput {
   std::vector<ReportTable> tables;                             // the stages' tables
   // Written as <name>.js (window.ECVGRASP_DATA[name] = JSON) and loaded by the page.
   std::vector<std::pair<std::string, nlohmann::json>> page_data;
+  std::vector<ReportPictures> pictures;  // of the tables' rows, written as pictures/<id>.jpg
   std::string gltf_file;    // the scene's glTF export beside the page, empty when none
   std::string gl_renderer;  // the OpenGL implementation of the 3D views (shown on the page)
 };
@@ -57,6 +59,7 @@ struct IndexRow {
   int objects = 0;
   std::vector<long> counts;  // one per IndexInput::count_columns
   double seconds = 0;
+  std::uintmax_t bytes = 0;  // the scene folder: page, images, animations, data files
 };
 
 struct IndexInput {

@@ -84,7 +84,7 @@
     });
   });
   document.addEventListener('keydown', function (e) {
-    if (e.target && (e.target.tagName === 'INPUT' || e.target.tagName === 'TEXTAREA')) return;
+    if (e.target && /^(INPUT|TEXTAREA|SELECT)$/.test(e.target.tagName)) return;
     var i = current();
     var is3d = viewsOf(activePanel()).length > 0;
     if (is3d && (e.key === 'ArrowLeft' || e.key === 'ArrowRight')) {
@@ -325,5 +325,99 @@
       return;
     }
     inspect(texletSurface[best]);
+  });
+})();
+
+// Row selection and animations: a table row with data-row-key shows the .selection block of
+// that key (a grasp from the side, its trial) and marks every row with the key, in any table.
+// An animation is one strip of equally wide frames; the shown frame is the figure's
+// data-frame. Selecting a row starts its animations from frame 0; they loop until paused.
+(function () {
+  'use strict';
+  var rows = Array.prototype.slice.call(document.querySelectorAll('tr[data-row-key]'));
+  var blocks = Array.prototype.slice.call(document.querySelectorAll('.selection[data-key]'));
+  var none = document.querySelector('.selection-none');
+  var players = [];
+
+  function Player(fig) {
+    var n = parseInt(fig.getAttribute('data-frames'), 10) || 1;
+    var width = parseInt(fig.getAttribute('data-frame-width'), 10) || 0;
+    var ms = Math.max(40, parseInt(fig.getAttribute('data-frame-ms'), 10) || 150);
+    var labels = (fig.getAttribute('data-labels') || '').split('|');
+    var img = fig.querySelector('.strip-window img');
+    var range = fig.querySelector('input[type="range"]');
+    var label = fig.querySelector('.frame-label');
+    var play = fig.querySelector('[data-anim="play"]');
+    var timer = null, frame = 0;
+    function show(k) {
+      frame = ((k % n) + n) % n;
+      fig.setAttribute('data-frame', String(frame));
+      if (img) img.style.transform = 'translateX(' + (-frame * width) + 'px)';
+      if (range) range.value = String(frame);
+      if (label) label.textContent = (labels[frame] || '') + ' (' + (frame + 1) + ' / ' + n + ')';
+    }
+    function stop() {
+      if (timer !== null) clearInterval(timer);
+      timer = null;
+      if (play) play.textContent = '▶';
+    }
+    function start() {
+      stop();
+      timer = setInterval(function () { show(frame + 1); }, ms);
+      if (play) play.textContent = '❚❚';
+    }
+    if (play) play.addEventListener('click', function () { if (timer === null) start(); else stop(); });
+    Array.prototype.slice.call(fig.querySelectorAll('[data-anim]')).forEach(function (b) {
+      var d = parseInt(b.getAttribute('data-anim'), 10);
+      if (!isNaN(d)) b.addEventListener('click', function () { stop(); show(frame + d); });
+    });
+    if (range) range.addEventListener('input', function () { stop(); show(parseInt(range.value, 10)); });
+    var stage = fig.querySelector('.strip-window'), startX = null;
+    if (stage) {
+      stage.addEventListener('pointerdown', function (e) {
+        startX = e.clientX;
+        stop();
+        if (stage.setPointerCapture) stage.setPointerCapture(e.pointerId);
+        e.preventDefault();
+      });
+      stage.addEventListener('pointermove', function (e) {
+        if (startX === null) return;
+        var steps = Math.trunc((e.clientX - startX) / 12);
+        if (steps !== 0) { show(frame + steps); startX += steps * 12; }
+      });
+      ['pointerup', 'pointercancel'].forEach(function (t) {
+        stage.addEventListener(t, function () { startX = null; });
+      });
+    }
+    show(0);
+    return { fig: fig, show: show, start: start, stop: stop };
+  }
+  Array.prototype.slice.call(document.querySelectorAll('figure.anim')).forEach(function (fig) {
+    players.push(Player(fig));
+  });
+
+  function select(key) {
+    rows.forEach(function (r) {
+      var on = r.getAttribute('data-row-key') === key;
+      r.classList.toggle('selected', on);
+      r.setAttribute('aria-selected', on ? 'true' : 'false');
+    });
+    var found = false;
+    blocks.forEach(function (b) {
+      var on = b.getAttribute('data-key') === key;
+      b.hidden = !on;
+      found = found || on;
+    });
+    if (none) none.hidden = found;
+    players.forEach(function (p) {
+      var block = p.fig.closest('.selection');
+      if (block && !block.hidden) { p.show(0); p.start(); } else { p.stop(); }
+    });
+  }
+  rows.forEach(function (r) {
+    r.addEventListener('click', function () { select(r.getAttribute('data-row-key')); });
+    r.addEventListener('keydown', function (e) {
+      if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); select(r.getAttribute('data-row-key')); }
+    });
   });
 })();

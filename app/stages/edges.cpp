@@ -17,7 +17,7 @@ PipelineStage EdgeStage() {
     hierarchy.update(EdgeHierarchyToJson(*state.edges));
   };
   s.layers = [](const PipelineState& state) { return DrawEdgeLayers(state.frame, *state.edges); };
-  s.layers_3d = [](const PipelineState& state) {
+  s.layers_3d = [](const PipelineOptions&, const PipelineState& state) {
     return EdgeLayers3D(*state.edges, ViewWorldFromCam(state.frame.rig));
   };
   s.counts = [](const PipelineState& state) {

@@ -5,6 +5,7 @@
 
 #include "app/stages/stages.h"
 #include "core/common/timer.h"
+#include "render/osmesa/grasp_drawing.h"
 #include "render/overlay/grasp_layers.h"
 
 namespace ecvgrasp {
@@ -85,7 +86,9 @@ ReportTable GraspTable(const GraspSet& set) {
   t.columns = {"id",           "type",       "fingers",       "reachable",        "span (mm)",
                "feature (mm)", "confidence", "centroid (mm)", "normal agreement", "source"};
   t.numeric = {true, false, false, false, true, true, true, true, true, false};
+  t.filter_columns = {1, 3};  // type, reachable
   for (const Grasp& g : set.grasps) {
+    t.row_keys.push_back(fmt::format("grasp-{}", g.id));
     t.rows.push_back({std::to_string(g.id), ToString(g.type), Fingers(g),
                       g.reachable ? "yes" : "unreachable", Mm(g.quality.span),
                       Mm(g.quality.feature_size), fmt::format("{:.2f}", g.quality.confidence),
@@ -127,6 +130,42 @@ PipelineStage GraspStage() {
         {"grasps.json", GraspFileToJson(ToGraspFile(*state.grasps))}};
   };
   s.layers = [](const PipelineState& state) { return DrawGraspLayers(state.frame, *state.grasps); };
+  s.layers_3d = [](const PipelineOptions& options, const PipelineState& state) {
+    static const HandModel hand = MakeSdh2();
+    const double mu = options.grasps.mu;
+    return std::vector<Layer3D>{GraspsLayer3D(*state.grasps, hand, mu),
+                                GraspHandsLayer3D(*state.grasps, hand, mu)};
+  };
+  s.pictures_3d = [](const PipelineOptions& options, const PipelineState& state) {
+    // Each kept grasp from the side: the hand at its pre-grasp pose over the scene's true
+    // geometry (none for a real pair), contacts and friction cones.
+    static const HandModel hand = MakeSdh2();
+    auto backdrop = std::make_shared<DrawList>();
+    if (state.scene) AddSceneGeometry(*state.scene, *backdrop);
+    const StereoRig& rig = state.frame.rig;
+    const int width = options.views.picture_width;
+    const int height = std::max(16, width * 3 / 4);
+    std::vector<RowPictures3D> out;
+    for (const Grasp& g : state.grasps->grasps) {
+      RowPictures3D p;
+      p.key = fmt::format("grasp-{}", g.id);
+      p.id = fmt::format("grasp-{}-side", g.id);
+      p.title = fmt::format("Grasp {} ({}) from the side", g.id, ToString(g.type));
+      p.caption = fmt::format(
+          "The SDH-2 at the pre-grasp pose{}, contacts with push directions and friction cones "
+          "(mu {:.2f}).",
+          g.reachable ? "" : " (unreachable: red)", options.grasps.mu);
+      p.view = GraspView(g, ViewUp(rig), ViewWorldFromCam(rig).translation(), width, height);
+      const double mu = options.grasps.mu;
+      p.frame = [backdrop, g, mu](int) {
+        DrawList d = *backdrop;
+        AddGrasp(d, g, hand, mu, HandPose::kPreshape);
+        return d;
+      };
+      out.push_back(std::move(p));
+    }
+    return out;
+  };
   s.tables = [](const PipelineState& state) {
     return std::vector<ReportTable>{TypeTable(*state.grasps), GraspTable(*state.grasps)};
   };

@@ -21,7 +21,7 @@ PipelineStage InputStage() {
     return layers;
   };
   // A rendered scene's true geometry; a real pair has none.
-  s.layers_3d = [](const PipelineState& state) {
+  s.layers_3d = [](const PipelineOptions&, const PipelineState& state) {
     std::vector<Layer3D> layers;
     if (state.scene) layers.push_back(SceneLayer3D(*state.scene));
     return layers;

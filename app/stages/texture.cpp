@@ -101,7 +101,7 @@ PipelineStage TextureStage() {
   s.layers = [](const PipelineState& state) {
     return DrawTextureLayers(state.frame, *state.texture);
   };
-  s.layers_3d = [](const PipelineState& state) {
+  s.layers_3d = [](const PipelineOptions&, const PipelineState& state) {
     return TextureLayers3D(*state.texture, ViewWorldFromCam(state.frame.rig),
                            state.frame.rig.camera.fx);
   };

@@ -14,6 +14,17 @@
 #include "core/common/errors.h"
 
 namespace ecvgrasp {
+
+std::uintmax_t FolderBytes(const std::filesystem::path& dir) {
+  std::uintmax_t bytes = 0;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_regular_file(ec)) bytes += it->file_size(ec);
+  }
+  return bytes;
+}
+
 namespace fs = std::filesystem;
 
 namespace {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 
 namespace ecvgrasp {
@@ -14,6 +15,9 @@ namespace ecvgrasp {
 // even one killed outright, leaves the previous output intact; the staging folder a killed
 // process leaves behind is removed by the next command writing to the same path.
 inline constexpr const char* kOutputMarker = ".ecvgrasp-output";
+
+// Bytes of every regular file under `dir` (the weight of a report page and what it loads).
+std::uintmax_t FolderBytes(const std::filesystem::path& dir);
 
 class StagedOutputDir {
  public:

@@ -9,6 +9,7 @@
 #include <assimp/Importer.hpp>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -57,6 +58,8 @@ TEST(Report3D, SceneReportHasEveryLayerFromEveryViewAndAGltfExport) {
   ASSERT_TRUE(fs::exists(page / "index.html")) << r.out;
   std::vector<std::string> layers = kFeatureLayers;
   layers.push_back("3d-scene");
+  layers.push_back("3d-grasps");
+  layers.push_back("3d-grasp-hands");
   for (const std::string& layer : layers) {
     for (const std::string& view : kViews) {
       const fs::path f = page / "layers" / layer / (view + ".png");
@@ -85,6 +88,32 @@ TEST(Report3D, SceneReportHasEveryLayerFromEveryViewAndAGltfExport) {
     EXPECT_GE(MeshesUnder(n), 1) << name;
   }
   EXPECT_GE(s->mNumMeshes, 9u);
+
+  // The grasps: one glTF node per kept grasp (hand, contacts, cones) named by id and type, and
+  // each grasp's side view on the page, selected by its rows.
+  std::ifstream grasps_in(page / "grasps.json");
+  const nlohmann::json grasps = nlohmann::json::parse(grasps_in)["grasps"];
+  ASSERT_GE(grasps.size(), 1u) << "the demo scene has a grasp";
+  const aiNode* contacts = Find(s->mRootNode, "Grasps (contacts)");
+  ASSERT_NE(contacts, nullptr);
+  EXPECT_EQ(contacts->mNumChildren, grasps.size());
+  for (const nlohmann::json& g : grasps) {
+    const int id = g["id"];
+    const std::string name =
+        "grasp " + std::to_string(id) + " (" + g["type"].get<std::string>() + ")";
+    const aiNode* n = Find(contacts, name);
+    ASSERT_NE(n, nullptr) << name;
+    EXPECT_GE(MeshesUnder(n), 1) << name;
+    const fs::path side = page / "pictures" / ("grasp-" + std::to_string(id) + "-side.jpg");
+    const cv::Mat image = cv::imread(side.string());
+    ASSERT_FALSE(image.empty()) << side;
+    EXPECT_EQ(image.cols, 320) << side;
+    EXPECT_EQ(image.rows, 240) << side;
+    const std::string key = "data-row-key=\"grasp-" + std::to_string(id) + "\"";
+    EXPECT_NE(html.find(key), std::string::npos) << key;
+    EXPECT_NE(html.find("data-key=\"grasp-" + std::to_string(id) + "\""), std::string::npos);
+  }
+  EXPECT_NE(Find(s->mRootNode, "Grasps (a hand per type)"), nullptr);
 
   // Same inputs, same bytes: the 3D views and the glTF file.
   const auto r2 =

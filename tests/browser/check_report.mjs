@@ -12,6 +12,10 @@
 //   - a scene page without its Configuration section (a table of every stage's options equal
 //     to options.json) or without its machine-readable files (hierarchy.json with the seven
 //     hierarchy keys, calib.yml, options.json) linked and present;
+//   - a stage table's filter menu that leaves rows without the chosen value (or hides none);
+//     a keyed table row (a grasp) without pictures, or whose pictures do not show when it is
+//     selected; an animation that does not advance by itself after its row is selected, or
+//     whose step button or slider does not move it;
 //   - markup that does not belong to the report: inline scripts, on* event attributes, elements
 //     of class "injected"; with --literal TEXT, TEXT must show literally in the index's scene
 //     table and in each scene page's title, heading and category line.
@@ -174,7 +178,7 @@ if (expectLiteral) {
 
 const kHierarchyKeys = ['primitives2d', 'segments3d', 'contours', 'contour_pairs', 'texlets', 'surflings', 'surfaces'];
 
-let layersChecked = 0, viewsStepped = 0;
+let layersChecked = 0, viewsStepped = 0, filtersChecked = 0, animationsPlayed = 0;
 for (const link of links) {
   await page.goto(link, { waitUntil: 'load' });
   await shot('scene-top');
@@ -333,6 +337,83 @@ for (const link of links) {
     }
   }
 
+  // Stage tables with filter menus: choosing a value leaves only rows with it in that column
+  // (and counts them).
+  for (const sel of await page.$$('select[data-filter-table][data-filter-column]')) {
+    const table = await sel.getAttribute('data-filter-table');
+    const column = Number(await sel.getAttribute('data-filter-column'));
+    const values = await sel.$$eval('option', (os) => os.map((o) => o.value).filter((v) => v !== ''));
+    if (values.length === 0) continue;
+    const all = await page.$$eval(`table[data-table="${table}"] tbody tr`, (rs) => rs.length);
+    const value = values[values.length - 1];
+    await sel.selectOption(value);
+    const cells = await page.$$eval(`table[data-table="${table}"] tbody tr:not([hidden])`,
+      (rs, c) => rs.map((r) => (r.cells[c] ? r.cells[c].textContent.trim() : '')), column);
+    if (cells.length === 0 || !cells.every((t) => t === value)) {
+      problems.push(`${link}: filtering ${table} by column ${column} = "${value}" shows ${cells.length} row(s) with ${[...new Set(cells)].join(', ')}`);
+    }
+    const counted = await page.textContent(`[data-count-table="${table}"]`).catch(() => null);
+    if (counted !== null && Number(counted) !== cells.length) problems.push(`${link}: ${table}'s row count says ${counted}, ${cells.length} shown`);
+    if (values.length > 1 && cells.length === all) problems.push(`${link}: filtering ${table} by "${value}" hid no row of ${all}`);
+    filtersChecked++;
+    if (filtersChecked === 1) await shot(`${table}-filtered`, page.locator(`section#${table}`));
+    await sel.selectOption('');
+  }
+  // Selecting a grasp row shows its pictures (every keyed row has them); an animation starts
+  // and its frame advances on its own; the step buttons and slider move it.
+  const keys = await page.$$eval('tr[data-row-key]', (rs) => [...new Set(rs.map((r) => r.getAttribute('data-row-key')))]);
+  const blocks = new Set(await page.$$eval('.selection[data-key]', (bs) => bs.map((b) => b.getAttribute('data-key'))));
+  for (const k of keys) if (!blocks.has(k)) problems.push(`${link}: row ${k} has no pictures to show`);
+  const animKey = await page.$$eval('.selection[data-key]', (bs) => {
+    const b = bs.find((x) => x.querySelector('figure.anim'));
+    return b ? b.getAttribute('data-key') : null;
+  });
+  const pick = animKey || keys[0];
+  if (pick) {
+    const row = page.locator(`tr[data-row-key="${pick}"]`).first();
+    await row.scrollIntoViewIfNeeded();
+    await row.click();
+    const block = `.selection[data-key="${pick}"]`;
+    const shownOk = await page.waitForFunction((q) => {
+      const b = document.querySelector(q);
+      if (!b || b.offsetParent === null) return false;
+      return [...b.querySelectorAll('img')].every((i) => i.complete && i.naturalWidth > 0);
+    }, block, { timeout: 10000 }).catch(() => null);
+    if (!shownOk) problems.push(`${link}: selecting ${pick} did not show its pictures`);
+    else if (!animKey) {
+      await page.locator(block).scrollIntoViewIfNeeded();
+      await shot(`${pick}-selected`, page.locator('section#selection'));
+    }
+    // What is on screen, not just the attribute (a CSS display rule can override `hidden`).
+    const others = await page.$$eval('.selection[data-key]', (bs) => bs.filter((b) => b.offsetParent !== null).length);
+    if (others !== 1) problems.push(`${link}: ${others} grasps' pictures shown after selecting one`);
+    if (animKey) {
+      const fig = `${block} figure.anim`;
+      const first = await page.getAttribute(fig, 'data-frame');
+      const moved = await page.waitForFunction(([q, f]) => {
+        const el = document.querySelector(q);
+        return el && el.getAttribute('data-frame') !== f;
+      }, [fig, first], { timeout: 10000 }).catch(() => null);
+      if (!moved) problems.push(`${link}: the animation of ${pick} did not advance from frame ${first}`);
+      else animationsPlayed++;
+      await page.locator(block).scrollIntoViewIfNeeded();
+      await shot(`${pick}-playing`, page.locator('section#selection'));
+      await page.click(`${fig} [data-anim="play"]`);  // pause
+      const paused = Number(await page.getAttribute(fig, 'data-frame'));
+      const count = Number(await page.getAttribute(fig, 'data-frames'));
+      await page.click(`${fig} [data-anim="1"]`);
+      const stepped = Number(await page.getAttribute(fig, 'data-frame'));
+      if (stepped !== (paused + 1) % count) problems.push(`${link}: stepping the animation went from ${paused} to ${stepped}`);
+      const transform = await page.$eval(`${fig} .strip-window img`, (i) => i.style.transform);
+      const width = Number(await page.getAttribute(fig, 'data-frame-width'));
+      if (transform !== `translateX(${-stepped * width}px)`) problems.push(`${link}: frame ${stepped} shows the strip at ${transform}`);
+      await page.$eval(`${fig} input[type="range"]`, (r) => { r.value = r.max; r.dispatchEvent(new Event('input')); });
+      const last = Number(await page.getAttribute(fig, 'data-frame'));
+      if (last !== count - 1) problems.push(`${link}: the slider at its end shows frame ${last} of ${count}`);
+      await shot(`${pick}-last-frame`, page.locator('section#selection'));
+    }
+  }
+
   // Keyboard stepping moves to the next layer.
   if (buttons.length > 1) {
     await buttons[0].click();
@@ -358,5 +439,6 @@ if (problems.length > 0) {
   process.exit(1);
 }
 console.log(`ok: ${links.length} scene page(s), ${layersChecked} layer(s) shown, ` +
-            `${viewsStepped} 3D view step(s), no console errors`);
+            `${viewsStepped} 3D view step(s), ${filtersChecked} table filter(s), ` +
+            `${animationsPlayed} animation(s) played, no console errors`);
 

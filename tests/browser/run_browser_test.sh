@@ -122,3 +122,13 @@ edit raw-category "$evil_dir" "$pages"'
   "$name"
 expect_fail raw-category "category line|markup from outside the templates|dialog opened" \
   --scenes 1 --literal '<script>alert(1)</script>'
+
+# 6. A grasp table filter wired to the wrong column (ids compared with type names).
+edit filter-wrong-column "$evil_dir" "$pages"'
+  edit(pages[0], (s) => s.replace(/data-filter-table="grasp-list" data-filter-column="1"/, "data-filter-table=\"grasp-list\" data-filter-column=\"0\""));'
+expect_fail filter-wrong-column "filtering grasp-list by column 0" --scenes 1
+
+# 7. A grasp row whose pictures are gone.
+edit no-grasp-pictures "$evil_dir" "$pages"'
+  edit(pages[0], (s) => s.replace(/<div class="selection" data-key="grasp-0"[\s\S]*?<\/figure>\s*<\/div>/, ""));'
+expect_fail no-grasp-pictures "row grasp-0 has no pictures" --scenes 1
