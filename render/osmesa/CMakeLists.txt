@@ -13,3 +13,6 @@ ecvgrasp_library(ecv_render_osmesa
                       fmt::fmt
                       ${OpenCV_LIBS} ${OSMESA_LIBRARY})
 target_include_directories(ecv_render_osmesa SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
+
+# Recorded trial frames (core/sim) as animation poses: apart, so ecv_render_osmesa needs no Bullet.
+ecvgrasp_library(ecv_render_trial SOURCES trial_frames.cpp DEPS ecv_render_osmesa ecv_sim)

@@ -14,3 +14,7 @@ ecvgrasp_test(render_osmesa_test
                       hand_drawing_test.cpp grasp_drawing_test.cpp trial_animation_test.cpp
               DEPS ecv_render_osmesa ecv_render_embree ecv_render_test_scenes ecv_scene ecv_io
                    assimp::assimp)
+
+# Recorded trial frames from core/sim drawn as animations (links Bullet through ecv_sim).
+ecvgrasp_test(render_trial_test SOURCES trial_frames_test.cpp
+              DEPS ecv_render_trial ecv_sim ecv_scene ecv_io)
