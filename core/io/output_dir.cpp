@@ -35,7 +35,8 @@ std::string PartialPrefix(const fs::path& final_dir) {
 }
 
 // Staging folders of `final_dir` left by processes that died before committing (killed, or
-// interrupted with Ctrl-C): only folders carrying the marker, only of processes that are gone.
+// interrupted with Ctrl-C): only folders carrying the marker (or empty), only of processes that
+// are gone.
 void RemoveStalePartials(const fs::path& final_dir) {
   const std::string prefix = PartialPrefix(final_dir);
   std::error_code ec;
@@ -51,7 +52,10 @@ void RemoveStalePartials(const fs::path& final_dir) {
     if (end_pid != rest.c_str() + dash || pid <= 0) continue;
     const bool alive = kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH;
     std::error_code e2;
-    if (!alive && fs::exists(it->path() / kOutputMarker, e2)) fs::remove_all(it->path(), e2);
+    // Empty: killed between creating the folder and writing its marker.
+    if (!alive && (fs::exists(it->path() / kOutputMarker, e2) || fs::is_empty(it->path(), e2))) {
+      fs::remove_all(it->path(), e2);
+    }
   }
 }
 
