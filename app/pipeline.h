@@ -39,8 +39,8 @@ struct PipelineOptions {
   EdgeBranchOptions edges;
   TextureBranchOptions texture;
   GraspOptions grasps;
-  SimOptions sim;            // grasp trials (trial, report)
-  SceneTrialOptions trials;  // which of a scene's grasps report simulates
+  SimOptions sim;                   // grasp trials (trial, report)
+  SceneTrialOptions trials;         // which of a scene's grasps report simulates
   InspectionViewOptions views;      // the 3D views of the report
   InspectionRenderOptions inspect;  // the OSMesa renderer of those views
   // Every `--set` stage, in the order the report's Configuration section lists them.

@@ -41,7 +41,7 @@ struct ScenePageInput {
   // Written as <name>.js (window.ECVGRASP_DATA[name] = JSON) and loaded by the page.
   std::vector<std::pair<std::string, nlohmann::json>> page_data;
   std::vector<ReportPictures> pictures;  // of the tables' rows, written as pictures/<id>.jpg
-  std::string gltf_file;    // the scene's glTF export beside the page, empty when none
+  std::string gltf_file;                 // the scene's glTF export beside the page, empty when none
   std::string gl_renderer;  // the OpenGL implementation of the 3D views (shown on the page)
 };
 

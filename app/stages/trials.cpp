@@ -94,8 +94,11 @@ ReportTable TrialTable(const SceneTrials& t) {
                    "q_lift",          "object",        "fingers", "grip force (N)",
                    "hold drift (mm)", "simulated (s)", "detail"};
   table.numeric = {true, false, false, false, true, true, true, true, true, true, false};
+  table.filter_columns = {1, 2};  // type, outcome
   for (size_t g = 0; g < t.grasps.size(); ++g) {
     const int k = t.ResultIndexOf(static_cast<int>(g));
+    // Selecting the row shows the grasp's pictures (its side view, its trial).
+    table.row_keys.push_back(fmt::format("grasp-{}", t.grasps[g].id));
     if (k < 0) {
       table.rows.push_back({std::to_string(t.grasps[g].id), t.grasps[g].type,
                             "not simulated (trials.max_per_scene)", "", "", "", "", "", "", "",
