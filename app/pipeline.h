@@ -142,7 +142,7 @@ struct AnalysisResult {
   std::vector<ReportTable> tables;                             // scene page tables
   // Data of the scene page's scripts (PipelineStage::page_data).
   std::vector<std::pair<std::string, nlohmann::json>> page_data;
-  std::vector<ReportPictures> pictures;                        // of the tables' rows
+  std::vector<ReportPictures> pictures;  // of the tables' rows
   ExportNode content_3d;    // every stage's 3D layers, for the glTF export (when drawn)
   std::string gl_renderer;  // the OpenGL implementation that drew the 3D views
 };
