@@ -70,6 +70,26 @@ void AddGridSurface(Hierarchy& h, int nx, int ny, double cell_x, double cell_y, 
   h.surfaces.push_back(surface);
 }
 
+// Two 8 cm contours 6 cm apart along x in the plane z = 0.6 (the top edges of a box), paired.
+Hierarchy TwoParallelContours() {
+  Hierarchy h;
+  for (int k = 0; k < 2; ++k) {
+    Contour c;
+    c.id = ContourId{k};
+    c.centre = Vector3d(0.06 * k, 0, 0.6);
+    c.direction = Vector3d(0, 1, 0);
+    c.length = 0.08;
+    c.confidence = 0.9;
+    h.contours.push_back(c);
+  }
+  ContourPair p;
+  p.a = ContourId{0};
+  p.b = ContourId{1};
+  p.normal = Vector3d(0, 0, -1);
+  h.pairs.push_back(p);
+  return h;
+}
+
 GraspOptions NoCollisions() {
   GraspOptions o;
   o.check_collisions = false;
@@ -242,21 +262,7 @@ TEST(SurfaceEgas, TableSurfacesGiveNothingAndAreCounted) {
 
 TEST(EdgeEgas, TwoParallelContoursGiveOneEncompassingAndTwoOfEachPinch) {
   // Two 8 cm contours 6 cm apart along x in the plane z = 0.6 (the top edges of a box).
-  Hierarchy h;
-  for (int k = 0; k < 2; ++k) {
-    Contour c;
-    c.id = ContourId{k};
-    c.centre = Vector3d(0.06 * k, 0, 0.6);
-    c.direction = Vector3d(0, 1, 0);
-    c.length = 0.08;
-    c.confidence = 0.9;
-    h.contours.push_back(c);
-  }
-  ContourPair p;
-  p.a = ContourId{0};
-  p.b = ContourId{1};
-  p.normal = Vector3d(0, 0, -1);
-  h.pairs.push_back(p);
+  Hierarchy h = TwoParallelContours();
   const GraspSet set = GenerateGrasps(h.Input(), MakeSdh2(), NoCollisions());
   ASSERT_EQ(Count(set, EgaType::kE2Ega1), 1);
   EXPECT_EQ(Count(set, EgaType::kE2Ega2), 2);
@@ -327,21 +333,7 @@ TEST(Egas, AHierarchyWithoutContoursOrWithoutSurfacesSkipsThatFamilyAndCountsWhy
       1);
 
   // Contour pairs only: edge grasps, no surface grasps.
-  Hierarchy contours_only;
-  for (int k = 0; k < 2; ++k) {
-    Contour c;
-    c.id = ContourId{k};
-    c.centre = Vector3d(0.06 * k, 0, 0.6);
-    c.direction = Vector3d(0, 1, 0);
-    c.length = 0.08;
-    c.confidence = 0.9;
-    contours_only.contours.push_back(c);
-  }
-  ContourPair p;
-  p.a = ContourId{0};
-  p.b = ContourId{1};
-  p.normal = Vector3d(0, 0, -1);
-  contours_only.pairs.push_back(p);
+  const Hierarchy contours_only = TwoParallelContours();
   const GraspSet e = GenerateGrasps(contours_only.Input(), MakeSdh2(), NoCollisions());
   EXPECT_EQ(e.grasps.size(), 5u);  // 1 e2EGA1, 2 e2EGA2, 2 e2EGA3 (see EdgeEgas above)
   for (const Grasp& g : e.grasps) EXPECT_EQ(ToString(g.type)[0], 'e') << g;
