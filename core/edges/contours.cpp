@@ -133,10 +133,59 @@ std::vector<Eigen::Vector3d> SimplifyPolyline(const std::vector<Eigen::Vector3d>
   return out;
 }
 
+ContourLinkTest TestContourLink(const LineSegment3D& a, const LineSegment3D& b,
+                                const Eigen::Vector3f& lab_left_a,
+                                const Eigen::Vector3f& lab_right_a,
+                                const Eigen::Vector3f& lab_left_b,
+                                const Eigen::Vector3f& lab_right_b, const ContourOptions& options,
+                                ContourLinkMeasure* measure) {
+  ContourLinkMeasure local;
+  ContourLinkMeasure& m = measure ? *measure : local;
+  m = ContourLinkMeasure();
+  const double max_angle = options.max_link_angle * kDegToRad;
+  const double max_turn = options.max_direction_change * kDegToRad;
+  const double max_gap_angle = options.max_gap_angle * kDegToRad;
+  const Eigen::Vector2d ta(std::cos(a.orientation_left), std::sin(a.orientation_left));
+  const double longer = std::max(a.length, b.length);
+  const double radius = options.max_link_distance * longer;
+  const double gap_radius = options.max_gap_distance * longer;
+  const double dist = (b.position - a.position).norm();
+  m.distance = longer > 0 ? dist / longer : 0;
+  m.distance_m = dist;
+  m.radius_m = radius;
+  if (dist > std::max(radius, gap_radius)) return ContourLinkTest::kFar;
+  if (dist < 1e-9) return ContourLinkTest::kCoincident;
+  m.gap = dist > radius;
+  const Eigen::Vector2d v2 = b.position_left - a.position_left;
+  const double d2 = v2.norm();
+  if (d2 < 1e-6) return ContourLinkTest::kCoincident;
+  const Eigen::Vector2d u2 = v2 / d2;
+  const Eigen::Vector2d tb(std::cos(b.orientation_left), std::sin(b.orientation_left));
+  m.angle_a = std::acos(std::clamp(std::abs(ta.dot(u2)), 0.0, 1.0));
+  m.angle_b = std::acos(std::clamp(std::abs(tb.dot(u2)), 0.0, 1.0));
+  m.turn = std::acos(std::clamp(std::abs(ta.dot(tb)), 0.0, 1.0));
+  m.end_a = v2.dot(ta) > 0 ? 1 : 0;
+  m.end_b = -v2.dot(tb) > 0 ? 1 : 0;
+  // Colours on corresponding sides; with opposite tangents the sides swap.
+  const bool same = ta.dot(tb) >= 0;
+  const double el = (lab_left_a - (same ? lab_left_b : lab_right_b)).norm();
+  const double er = (lab_right_a - (same ? lab_right_b : lab_left_b)).norm();
+  m.colour = std::min(el, er);
+  // Across a gap (samples lost where print or a corner touches the edge) only a nearly
+  // straight continuation links.
+  const double angle_limit = m.gap ? max_gap_angle : max_angle;
+  if (m.angle_a > angle_limit || m.angle_b > angle_limit) return ContourLinkTest::kAngle;
+  if (m.turn > (m.gap ? max_gap_angle : max_turn)) return ContourLinkTest::kTurn;
+  if (m.colour > options.max_colour_distance) return ContourLinkTest::kColour;
+  return ContourLinkTest::kPass;
+}
+
 std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
-                                   const ContourOptions& options) {
+                                   const ContourOptions& options,
+                                   std::vector<std::array<int, 2>>* chain_links) {
   options.Check();
   const int n = static_cast<int>(segments.size());
+  if (chain_links) chain_links->assign(n, {-1, -1});
   if (n == 0) return {};
   double max_len = 0;
   for (const auto& s : segments) max_len = std::max(max_len, s.length);
@@ -148,12 +197,11 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
   }
   const double max_angle = options.max_link_angle * kDegToRad;
   const double max_turn = options.max_direction_change * kDegToRad;
-  const double max_gap_angle = options.max_gap_angle * kDegToRad;
 
   // Candidate links between segment ends: end 1 lies ahead along a segment's tangent, end 0
   // behind. Collinearity and co-circularity are judged in the left image, where orientations
   // are accurate to a fraction of a degree; proximity in 3D (relative to depth) keeps links
-  // from jumping across depth discontinuities.
+  // from jumping across depth discontinuities (TestContourLink).
   struct Candidate {
     double score;
     int i, end_i, j, end_j;
@@ -162,39 +210,18 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
   const Grid grid(segments,
                   std::max(options.max_link_distance, options.max_gap_distance) * max_len);
   for (int i = 0; i < n; ++i) {
-    const LineSegment3D& a = segments[i];
-    const Eigen::Vector2d ta(std::cos(a.orientation_left), std::sin(a.orientation_left));
-    grid.ForNear(a.position, [&](int j) {
+    grid.ForNear(segments[i].position, [&](int j) {
       if (j <= i) return;  // each pair once
-      const LineSegment3D& b = segments[j];
-      const double radius = options.max_link_distance * std::max(a.length, b.length);
-      const double gap_radius = options.max_gap_distance * std::max(a.length, b.length);
-      const double dist = (b.position - a.position).norm();
-      if (dist > std::max(radius, gap_radius) || dist < 1e-9) return;
-      const bool gap = dist > radius;
-      const Eigen::Vector2d v2 = b.position_left - a.position_left;
-      const double d2 = v2.norm();
-      if (d2 < 1e-6) return;
-      const Eigen::Vector2d u2 = v2 / d2;
-      const Eigen::Vector2d tb(std::cos(b.orientation_left), std::sin(b.orientation_left));
-      const double ai = std::acos(std::clamp(std::abs(ta.dot(u2)), 0.0, 1.0));
-      const double aj = std::acos(std::clamp(std::abs(tb.dot(u2)), 0.0, 1.0));
-      // Across a gap (samples lost where print or a corner touches the edge) only a nearly
-      // straight continuation links.
-      const double angle_limit = gap ? max_gap_angle : max_angle;
-      if (ai > angle_limit || aj > angle_limit) return;
-      const double turn = std::acos(std::clamp(std::abs(ta.dot(tb)), 0.0, 1.0));
-      if (turn > (gap ? max_gap_angle : max_turn)) return;
-      // Colours on corresponding sides; with opposite tangents the sides swap.
-      const bool same = ta.dot(tb) >= 0;
-      const double el = (lab_l[i] - (same ? lab_l[j] : lab_r[j])).norm();
-      const double er = (lab_r[i] - (same ? lab_r[j] : lab_l[j])).norm();
-      const double e = std::min(el, er);
-      if (e > options.max_colour_distance) return;
+      ContourLinkMeasure m;
+      if (TestContourLink(segments[i], segments[j], lab_l[i], lab_r[i], lab_l[j], lab_r[j], options,
+                          &m) != ContourLinkTest::kPass) {
+        return;
+      }
       // Gap links rank after every ordinary link, so they only join ends left free.
-      const double score = dist / radius + ai / max_angle + aj / max_angle + 0.5 * turn / max_turn +
-                           e / options.max_colour_distance + (gap ? 100.0 : 0.0);
-      links.push_back(Candidate{score, i, v2.dot(ta) > 0 ? 1 : 0, j, -v2.dot(tb) > 0 ? 1 : 0});
+      const double score = m.distance_m / m.radius_m + m.angle_a / max_angle +
+                           m.angle_b / max_angle + 0.5 * m.turn / max_turn +
+                           m.colour / options.max_colour_distance + (m.gap ? 100.0 : 0.0);
+      links.push_back(Candidate{score, i, m.end_a, j, m.end_b});
     });
   }
   // Greedy by affinity: the best remaining link whose two ends are still free. Every segment
@@ -208,6 +235,7 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
     next[c.i][c.end_i] = c.j;
     next[c.j][c.end_j] = c.i;
   }
+  if (chain_links) *chain_links = next;
   // Walk the chains: start at chain ends, then break the remaining cycles anywhere.
   std::vector<bool> used(n, false);
   std::vector<std::vector<int>> chains;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <ostream>
 #include <vector>
 
@@ -72,9 +73,37 @@ struct ContourOptions {
   void Check() const;  // throws InputError("--set", "contours.<field>", ...)
 };
 
+// What a candidate link between two segments is decided on (BuildContours).
+struct ContourLinkMeasure {
+  double distance = 0;       // segment lengths: 3D distance / the longer segment's length
+  double distance_m = 0;     // m: 3D distance
+  double radius_m = 0;       // m: max_link_distance times the longer segment's length
+  bool gap = false;          // beyond max_link_distance: only a straight gap link may join them
+  double angle_a = 0;        // rad: a's 2D tangent vs the connecting vector (left image)
+  double angle_b = 0;        // rad: b's 2D tangent vs the connecting vector
+  double turn = 0;           // rad: between the two 2D tangents
+  double colour = 0;         // Delta E on the better-matching side
+  int end_a = 0, end_b = 0;  // which end of each the link leaves from (1: ahead along it)
+};
+// The tests in the order they are applied; a link is cut by the first that fails. kFar: beyond
+// max(max_link_distance, max_gap_distance) segment lengths (never a candidate); kCoincident:
+// the same position in 3D or in the left image; kAngle, kTurn: an angle or the turn above its
+// limit (the gap limits, max_gap_angle, beyond max_link_distance); kColour.
+enum class ContourLinkTest { kPass, kFar, kCoincident, kAngle, kTurn, kColour };
+// `lab_*`: the segments' side colours in CIELAB. The one decision BuildContours uses.
+ContourLinkTest TestContourLink(const LineSegment3D& a, const LineSegment3D& b,
+                                const Eigen::Vector3f& lab_left_a,
+                                const Eigen::Vector3f& lab_right_a,
+                                const Eigen::Vector3f& lab_left_b,
+                                const Eigen::Vector3f& lab_right_b, const ContourOptions& options,
+                                ContourLinkMeasure* measure);
+
 // Groups segments into contours; ids are 0, 1, ... in output order (longest first).
+// `chain_links`, when given, receives per segment its linked neighbour at end 0 and end 1
+// (-1: none), the links chosen before chains shorter than min_segments were dropped.
 std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
-                                   const ContourOptions& options);
+                                   const ContourOptions& options,
+                                   std::vector<std::array<int, 2>>* chain_links = nullptr);
 
 // Re-estimates the direction of every segment in a contour from the 3D positions of its
 // neighbours along the contour (principal axis of up to 2 * refine_half_window + 1 points):

@@ -71,11 +71,20 @@ EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions
   timer.Done("primitives");
   r.segments = MatchPrimitives(r.left, r.right, frame.rig, options.matching);
   timer.Done("matching");
-  r.contours = BuildContours(r.segments, options.contours);
+  std::vector<std::array<int, 2>> chain_links;
+  r.contours = BuildContours(r.segments, options.contours,
+                             options.edge_links.record ? &chain_links : nullptr);
   RefineAlongContours(r.contours, options.contours, r.segments);
   timer.Done("contours");
   r.contour_pairs = FindContourPairs(r.contours, frame.rig, options.relations);
   timer.Done("relations");
+  if (options.edge_links.record) {
+    // Segment positions and 2D orientations, which the links are decided on, are as
+    // BuildContours saw them (RefineAlongContours changes 3D directions only).
+    r.links = RecordEdgeLinkDecisions(r.segments, r.contours, chain_links, frame.rig,
+                                      options.contours, options.relations);
+    timer.Done("link records");
+  }
   return r;
 }
 

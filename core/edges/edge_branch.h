@@ -10,6 +10,7 @@
 
 #include "core/common/options.h"
 #include "core/edges/contours.h"
+#include "core/edges/edge_link_decisions.h"
 #include "core/edges/matching.h"
 #include "core/edges/primitives.h"
 #include "core/edges/relations.h"
@@ -22,6 +23,7 @@ struct EdgeBranchOptions {
   MatchingOptions matching;
   ContourOptions contours;
   RelationOptions relations;
+  EdgeLinkRecordOptions edge_links;
   // The `--set` stage names, once (core/common/options.h: StageNames, ApplyStageOverrides...).
   template <class V>
   void VisitStages(V&& v) {
@@ -29,6 +31,7 @@ struct EdgeBranchOptions {
     v("matching", matching);
     v("contours", contours);
     v("relations", relations);
+    v("edge_links", edge_links);
   }
   void Check() const { CheckStages(*this); }
 };
@@ -38,6 +41,7 @@ struct EdgeBranchResult {
   std::vector<LineSegment3D> segments;       // left camera frame, m
   std::vector<Contour> contours;
   std::vector<ContourPair> contour_pairs;
+  EdgeLinkDecisions links;  // when options.edge_links.record (core/edges/edge_link_decisions.h)
   // Wall-clock ms per step (primitives of both images run concurrently), for the report; the
   // benchmark measures speed.
   std::vector<std::pair<std::string, double>> timings_ms;

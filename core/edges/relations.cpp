@@ -62,10 +62,12 @@ ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig
   ContourRelation r;
   const Eigen::Vector3d v = b.centre - a.centre;
   const double dist = v.norm();
+  r.distance = dist;
   if (dist < options.min_distance || dist > options.max_distance || dist < 1e-9) return r;
   const Eigen::Vector3d u = v / dist;
   // Planes spanned by each contour's direction and the joining vector.
   const Eigen::Vector3d na = a.direction.cross(u), nb = b.direction.cross(u);
+  r.joining_angle = std::asin(std::clamp(std::min(na.norm(), nb.norm()), 0.0, 1.0));
   const double min_sin = std::sin(options.min_joining_angle * kDegToRad);
   if (na.norm() < min_sin || nb.norm() < min_sin) return r;  // (nearly) collinear: no plane
   r.degenerate = false;

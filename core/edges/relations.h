@@ -58,6 +58,8 @@ struct ContourRelation {
   double coplanarity_angle = 0;  // rad
   double colour_distance = 0;    // Delta E between the facing sides
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double distance = 0;       // m between the centres (always set)
+  double joining_angle = 0;  // rad, the smaller direction-to-joining-vector angle (in range)
 };
 
 // `rig` gives the left image in which the contours' side colours were sampled.

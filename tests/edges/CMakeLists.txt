@@ -29,3 +29,6 @@ ecvgrasp_test(edges_test
     DemoDoubleTouching.TeaBoxOppositeTopEdgesAreCoplanarAndCocoloured
     # 1 seed pair of 1,385 (on the saltbox); the tea box has none.
     DemoDoubleTouching.EveryBoxHasASeedPairOfItsOwnContours)
+# Link records of the edge branch (issue 14 item 6), apart from edges_test.
+ecvgrasp_test(edge_links_test SOURCES edge_link_decisions_test.cpp
+  DEPS ecv_edges ecv_render_embree ecv_scene)
