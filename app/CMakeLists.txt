@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-set(REPORT_ASSETS index.mustache scene.mustache style.css report.js table.js)
+set(REPORT_ASSETS index.mustache scene.mustache style.css report.js table.js inspector.js)
 set(REPORT_ASSET_PATHS)
 foreach(a ${REPORT_ASSETS})
   list(APPEND REPORT_ASSET_PATHS ${PROJECT_SOURCE_DIR}/report_templates/${a})
@@ -13,7 +13,7 @@ add_custom_command(
   DEPENDS ${REPORT_ASSET_PATHS} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding report templates")
 
-ecvgrasp_library(ecv_app SOURCES bench_command.cpp bench_report.cpp commands.cpp pipeline.cpp report_writer.cpp stages/stages.cpp
+ecvgrasp_library(ecv_app SOURCES bench_command.cpp bench_report.cpp commands.cpp compare.cpp pipeline.cpp report_writer.cpp stages/stages.cpp
                          stages/input.cpp stages/edges.cpp stages/texture.cpp stages/grasps.cpp stages/trials.cpp
                          ${EMBEDDED_CPP}
                  DEPS ecv_scene ecv_render_embree ecv_stereo ecv_edges ecv_texture ecv_overlay_gt

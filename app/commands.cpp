@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "app/compare.h"
 #include "app/pipeline.h"
 #include "app/report_writer.h"
 #include "app/stages/stages.h"
@@ -243,8 +244,8 @@ SceneInput SceneInputFromPair(const AnalyzeInput& input, const std::string& name
 
 fs::path RunReport(const std::vector<fs::path>& scene_files,
                    const std::optional<AnalyzeInput>& pair, const fs::path& out,
-                   const CommonArgs& common, const std::string& title,
-                   const std::string& pair_name) {
+                   const CommonArgs& common, const std::string& title, const std::string& pair_name,
+                   const fs::path& compare) {
   const PipelineOptions options = MakePipelineOptions(common.set);
   if (scene_files.empty() && !pair) {
     throw InputError("report", "SCENE", "give scene files or a pair (--left, --right, --calib)");
@@ -253,6 +254,18 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
   std::vector<SceneInput> items;
   for (const fs::path& f : scene_files) items.push_back(LoadSceneInput(f, common));
   if (pair) items.push_back(SceneInputFromPair(*pair, pair_name));
+  std::set<std::string> taken = {"assets"};
+  std::vector<std::string> slugs;
+  for (const SceneInput& item : items) slugs.push_back(Slug(item.name, taken));
+  std::vector<CompareRun> others;
+  if (!compare.empty()) {
+    for (size_t i = 0; i < items.size(); ++i) {
+      const SceneInput& item = items[i];
+      const int width = item.frame ? item.frame->left.cols : item.scene->rig.camera.width;
+      const int height = item.frame ? item.frame->left.rows : item.scene->rig.camera.height;
+      others.push_back(LoadCompareRun(compare, item.name, slugs[i], width, height));
+    }
+  }
 
   StagedOutputDir staged(out);
   IndexInput index;
@@ -260,7 +273,6 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
   index.command = common.command_line;
   index.overrides = JoinOverrides(common.set);
   index.seed = common.seed ? std::to_string(*common.seed) : "each scene's own (see its page)";
-  std::set<std::string> taken = {"assets"};
   for (size_t i = 0; i < items.size(); ++i) {
     SceneInput& item = items[i];
     const auto t0 = std::chrono::steady_clock::now();
@@ -277,7 +289,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     AnalysisResult result =
         AnalyzeFrame(frame, options, /*draw_layers=*/true, item.scene ? &*item.scene : nullptr);
 
-    const std::string slug = Slug(item.name, taken);
+    const std::string& slug = slugs[i];
     const fs::path dir = staged.path() / "scenes" / slug;
     fs::create_directories(dir);
     page.name = item.name;
@@ -298,6 +310,21 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     page.options = PipelineOptionsToJson(options);
     page.option_catalogue = OptionCatalogue(options);
     page.gl_renderer = result.gl_renderer;
+    if (!others.empty()) {
+      const SurfaceCounts mine = CountSurfaces(page.hierarchy, frame.gt.ids, item.name);
+      std::vector<std::string> names;
+      for (const ReportObjectRow& o : item.objects) names.push_back(o.name);
+      std::string link;
+      if (others[i].is_page) {
+        std::error_code ec;
+        const fs::path final_dir = fs::absolute(staged.final_path() / "scenes" / slug, ec);
+        const fs::path rel =
+            fs::relative(fs::absolute(others[i].dir / "index.html", ec), final_dir, ec);
+        if (!ec && !rel.empty()) link = rel.generic_string();
+      }
+      page.compare = CompareSection(others[i], page.options, mine, names, link);
+      page.compare_image = others[i].surfaces_image;
+    }
     if (!result.content_3d.children.empty()) {
       page.gltf_file = "scene.glb";
       WriteGltf(dir / page.gltf_file, result.content_3d);

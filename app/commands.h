@@ -49,10 +49,13 @@ void RunRender(const std::filesystem::path& scene, const std::filesystem::path& 
 void RunAnalyze(const AnalyzeInput& input, const std::filesystem::path& out,
                 const CommonArgs& common);
 // Scene files and/or one real pair, one page each. Returns the path of the written index.html.
+// `compare`, when given, is another run of the same scene(s) (app/compare.h) that each page
+// sets beside its own; it is read and checked before anything is written.
 std::filesystem::path RunReport(const std::vector<std::filesystem::path>& scenes,
                                 const std::optional<AnalyzeInput>& pair,
                                 const std::filesystem::path& out, const CommonArgs& common,
-                                const std::string& title, const std::string& pair_name = "");
+                                const std::string& title, const std::string& pair_name = "",
+                                const std::filesystem::path& compare = {});
 // Simulates every grasp of a grasp file (DESIGN section 7, ours or another planner's) on the
 // scene's true geometry: trials.csv, trials.json, timings.json and frames/<grasp id>.frames.
 // jobs = 0: every hardware thread.

@@ -106,6 +106,11 @@ int main(int argc, char** argv) {
   report->add_option("--title", title, "Title of the index page");
   report->add_option("--name", pair_name,
                      "Name of the real pair's page (default: from its folder)");
+  fs::path compare;
+  report->add_option("--compare", compare,
+                     "Another run of the same scene (a report, one of its scene folders, or an "
+                     "analyze folder): each page lists the options that differ and shows both "
+                     "runs' surfaces with their counts");
   AddCommon(report, common);
 
   fs::path grasps;
@@ -189,7 +194,8 @@ int main(int argc, char** argv) {
       ecvgrasp::RunAnalyze(pair ? *pair : ecvgrasp::AnalyzeInput{scene, {}, {}, {}}, out, common);
     } else if (report->parsed()) {
       const auto pair = PairArgs("report", left, right, calib);
-      const fs::path index = ecvgrasp::RunReport(scenes, pair, out, common, title, pair_name);
+      const fs::path index =
+          ecvgrasp::RunReport(scenes, pair, out, common, title, pair_name, compare);
       std::cout << index.string() << "\n";
     } else if (options->parsed()) {
       std::cout << ecvgrasp::RunOptions(options_stage, options_json, common);

@@ -210,7 +210,11 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
     scripts.push_back(name + ".js");
   }
   const StereoRig& rig = in.frame->rig;
-  const nlohmann::json data = {
+  if (!in.compare.is_null()) {
+    fs::create_directories(dir / "compare");
+    WritePng(dir / "compare" / "texture-surfaces.png", in.compare_image);
+  }
+  nlohmann::json data = {
       {"name", in.name},
       {"category", in.category.empty() ? "uncategorised" : in.category},
       {"file", in.file},
@@ -234,6 +238,7 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
       {"gltf", in.gltf_file},
       {"gl_renderer", in.gl_renderer},
   };
+  if (!in.compare.is_null()) data["compare"] = in.compare;
   WriteJsonFile(dir / "hierarchy.json", in.hierarchy);
   WriteJsonFile(dir / "options.json", in.options);
   WriteTextFile(dir / "index.html", RenderTemplate("scene.mustache", data));
@@ -251,7 +256,7 @@ void WriteRawFiles(const fs::path& dir,
 void WriteIndexPage(const fs::path& out, const IndexInput& in) {
   // Shared by every page of the report, written once.
   fs::create_directories(out / "assets");
-  for (const char* asset : {"style.css", "report.js", "table.js"}) {
+  for (const char* asset : {"style.css", "report.js", "table.js", "inspector.js"}) {
     WriteTextFile(out / "assets" / asset, Embedded(asset));
   }
   nlohmann::json rows = nlohmann::json::array();

@@ -43,6 +43,10 @@ struct ScenePageInput {
   std::vector<ReportPictures> pictures;  // of the tables' rows, written as pictures/<id>.jpg
   std::string gltf_file;                 // the scene's glTF export beside the page, empty when none
   std::string gl_renderer;  // the OpenGL implementation of the 3D views (shown on the page)
+  // report --compare (app/compare.h): the compare section's data (CompareSection) and the other
+  // run's surfaces layer, written as compare/texture-surfaces.png; null/empty when none.
+  nlohmann::json compare;
+  cv::Mat compare_image;
 };
 
 // Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png (a 3D layer's

@@ -32,8 +32,10 @@ nlohmann::json InspectorData(const PipelineState& state) {
     for (TexletId id : s.texlets) c += t.texlets[id.value].pixel;
     c /= std::max<size_t>(1, s.texlets.size());
     surflings.push_back({s.surface.value, s.pool, static_cast<int>(s.texlets.size()),
-                         s.boundary ? 1 : 0, s.corner ? 1 : 0, Round(c.x(), 0.1),
-                         Round(c.y(), 0.1)});
+                         s.boundary ? 1 : 0, s.corner ? 1 : 0, Round(c.x(), 0.1), Round(c.y(), 0.1),
+                         Round(s.length * 1000, 0.1), Round(s.width * 1000, 0.1),
+                         Round(s.normal.x(), 0.001), Round(s.normal.y(), 0.001),
+                         Round(s.normal.z(), 0.001), Round(s.centre.z() * 1000, 0.1)});
   }
   const GroundTruth& gt = state.frame.gt;
   const bool has_gt = !gt.empty() && !gt.ids.empty();
@@ -60,16 +62,23 @@ nlohmann::json InspectorData(const PipelineState& state) {
     }
     surfaces.push_back(std::move(j));
   }
-  nlohmann::json out = {
-      {"width", state.frame.left.cols},
-      {"height", state.frame.left.rows},
-      {"cell_radius_px", Round(t.grid.radius, 0.01)},
-      {"texlet_px", std::move(px)},
-      {"texlet_surfling", std::move(surfling)},
-      {"surfling_columns", {"surface", "pool", "texlets", "boundary", "corner", "u", "v"}},
-      {"surflings", std::move(surflings)},
-      {"surfaces", std::move(surfaces)}};
-  if (t.links.recorded) out["links"] = LinkDecisionsToJson(t.links);
+  nlohmann::json out = {{"width", state.frame.left.cols},
+                        {"height", state.frame.left.rows},
+                        {"cell_radius_px", Round(t.grid.radius, 0.01)},
+                        {"texlet_px", std::move(px)},
+                        {"texlet_surfling", std::move(surfling)},
+                        {"surfling_columns",
+                         {"surface", "pool", "texlets", "boundary", "corner", "u", "v", "length_mm",
+                          "width_mm", "nx", "ny", "nz", "depth_mm"}},
+
+                        {"surflings", std::move(surflings)},
+                        {"surfaces", std::move(surfaces)}};
+  if (t.links.recorded) {
+    out["links"] = LinkDecisionsToJson(t.links);
+    // What pooled and split the surflings (the surfling panel): colour_delta_e,
+    // target_texlets, min_texlets, max_texlets.
+    out["surfling_options"] = OptionsToJson(t.links.surfling_options);
+  }
   if (has_gt) {
     nlohmann::json objects = nlohmann::json::array();
     for (const auto& [id, n] : truth.surfaces_per_object) {

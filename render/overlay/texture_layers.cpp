@@ -245,4 +245,8 @@ std::vector<ReportLayer> DrawTextureLayers(const StereoFrame& frame, const Textu
           SurfaceLayer(frame, r), BoundaryLayer(frame, r)};
 }
 
+ReportLayer DrawSurfacesLayer(const StereoFrame& frame, const TextureBranchResult& r) {
+  return SurfaceLayer(frame, r);
+}
+
 }  // namespace ecvgrasp

@@ -10,3 +10,5 @@ ecvgrasp_test(report_3d_test SOURCES report_3d_test.cpp DEPS ${OpenCV_LIBS} assi
 add_dependencies(report_3d_test ecvgrasp)
 ecvgrasp_test(report_output_test SOURCES report_output_test.cpp)
 add_dependencies(report_output_test ecvgrasp)
+ecvgrasp_test(compare_test SOURCES compare_test.cpp DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+add_dependencies(compare_test ecvgrasp)
