@@ -24,8 +24,7 @@ bool IsFile(const fs::path& p) {
 }
 
 bool IsRun(const fs::path& dir) {
-  return IsFile(dir / "hierarchy.json") && IsFile(dir / "options.json") &&
-         IsFile(dir / "left.png");
+  return IsFile(dir / "hierarchy.json") && IsFile(dir / "options.json") && IsFile(dir / "left.png");
 }
 
 // The texture branch of a hierarchy.json, as far as drawing the surfaces layer and counting
@@ -59,14 +58,16 @@ TextureBranchResult TextureFromHierarchy(const nlohmann::json& h, const std::str
       t.grid_row = j.at("grid").at(0).get<int>();
       t.grid_col = j.at("grid").at(1).get<int>();
       t.pixel = {j.at("pixel").at(0).get<double>(), j.at("pixel").at(1).get<double>()};
-      t.surfling = SurflingId{index(j.at("surfling"), ns, fmt::format("texlets/{}/surfling", i), true)};
+      t.surfling =
+          SurflingId{index(j.at("surfling"), ns, fmt::format("texlets/{}/surfling", i), true)};
       r.texlets.push_back(t);
     }
     for (int i = 0; i < ns; ++i) {
       const auto& j = surflings[i];
       Surfling s;
       s.id = SurflingId{i};
-      s.surface = SurfaceId{index(j.at("surface"), nf, fmt::format("surflings/{}/surface", i), false)};
+      s.surface =
+          SurfaceId{index(j.at("surface"), nf, fmt::format("surflings/{}/surface", i), false)};
       for (const auto& t : j.at("texlets")) {
         s.texlets.push_back(TexletId{index(t, nt, fmt::format("surflings/{}/texlets", i), false)});
       }
@@ -77,7 +78,8 @@ TextureBranchResult TextureFromHierarchy(const nlohmann::json& h, const std::str
       Surface f;
       f.id = SurfaceId{i};
       for (const auto& s : j.at("surflings")) {
-        f.surflings.push_back(SurflingId{index(s, ns, fmt::format("surfaces/{}/surflings", i), false)});
+        f.surflings.push_back(
+            SurflingId{index(s, ns, fmt::format("surfaces/{}/surflings", i), false)});
       }
       f.texlet_count = j.at("texlet_count").get<int>();
       f.is_table = j.at("is_table").get<bool>();
@@ -93,7 +95,8 @@ TextureBranchResult TextureFromHierarchy(const nlohmann::json& h, const std::str
       }
     }
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(where, "", std::string("not a hierarchy with the texture branch: ") + e.what());
+    throw InputError(where, "",
+                     std::string("not a hierarchy with the texture branch: ") + e.what());
   }
   return r;
 }
@@ -106,8 +109,8 @@ SurfaceCounts Count(const TextureBranchResult& r, const cv::Mat& ids) {
   for (const Texlet& t : r.texlets) c.texlets_in_surfaces += t.surfling.valid() ? 1 : 0;
   if (!ids.empty() && ids.type() == CV_16UC1) {
     c.has_gt = true;
-    c.surfaces_per_object = ComputeSurfacesTruth(r.texlets, r.surflings, r.surfaces, ids)
-                                .surfaces_per_object;
+    c.surfaces_per_object =
+        ComputeSurfacesTruth(r.texlets, r.surflings, r.surfaces, ids).surfaces_per_object;
   }
   return c;
 }

@@ -34,7 +34,7 @@ struct CompareRun {
   bool is_page = false;       // a report's scene page (index.html beside it)
   nlohmann::json options;     // its options.json
   SurfaceCounts counts;
-  cv::Mat surfaces_image;     // its texture-surfaces layer, drawn again (CV_8UC3)
+  cv::Mat surfaces_image;  // its texture-surfaces layer, drawn again (CV_8UC3)
 };
 
 // Reads and checks DIR for the scene `name` (folder `slug` in a report) whose left image is

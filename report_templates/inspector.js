@@ -176,6 +176,24 @@
       var e = entry(a === sid ? b : a), f = fates[r[2]];
       (e.texlet[f] = e.texlet[f] || []).push(r);
     });
+    // On rendered scenes: the kept surfling links inside this surface between surflings of
+    // different ground-truth objects, i.e. what joined two objects into one surface.
+    if (data.gt && data.gt.surfling_gt) {
+      var sg = data.gt.surfling_gt, so = data.links ? data.links.surfling_links.thresholds : {};
+      var joins = links.surfling.filter(function (r) {
+        return fates[r[2]] === 'kept' && surfling[r[0]][0] === sid && surfling[r[1]][0] === sid && sg[r[0]] !== sg[r[1]];
+      });
+      function obj(g) { return g === 1 ? 'table' : g === 0 ? 'nothing' : 'object ' + (g - 2); }
+      panel.appendChild(el('h4', 'Kept surfling links joining two ground-truth objects: ' + joins.length));
+      var jl = el('ul', null, { id: 'inspector-joins' });
+      joins.forEach(function (r) {
+        jl.appendChild(el('li', 'surflings ' + r[0] + '–' + r[1] + ' (' + obj(sg[r[0]]) + ' | ' + obj(sg[r[1]]) + '): kept, normal angle ' +
+                                fmt(r[3], 2) + ' deg ≤ ' + so['normal angle'].option + ' = ' + so['normal angle'].value + ', plane distance ' +
+                                fmt(r[4], 2) + ' ≤ ' + so['plane distance'].value + ', step ' + fmt(r[5], 2) + ' ≤ ' + so.step.value + ' grid spacings',
+                          { 'data-kind': 'surfling', 'data-reason': 'kept' }));
+      });
+      panel.appendChild(jl);
+    }
     var others = Object.keys(nb).map(Number).sort(function (a, b) { return a - b; });
     panel.appendChild(el('h4', 'Neighbouring surfaces: ' + others.length));
     var ul = el('ul', null, { id: 'inspector-neighbours' });

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The ECV texture branch: disparity -> texlets -> seams (along the edge branch's contours, so
 // it runs after the edge stage) -> surflings -> surfaces -> table flags.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 #include "app/stages/stages.h"
@@ -87,7 +89,27 @@ nlohmann::json InspectorData(const PipelineState& state) {
                                          : "object " + std::to_string(id - 2);
       objects.push_back({{"gt_id", id}, {"name", name}, {"surfaces", n}});
     }
-    out["gt"] = {{"foreign_texlets", truth.foreign_texlets}, {"objects", std::move(objects)}};
+    // Each surfling's majority GT id (the rule of ComputeSurfacesTruth, per surfling): where a
+    // surface spans two objects, the kept surfling links between their surflings are what joined
+    // them.
+    nlohmann::json surfling_gt = nlohmann::json::array();
+    for (const Surfling& f : t.surflings) {
+      std::map<int, int> votes;
+      for (TexletId id : f.texlets) {
+        const Eigen::Vector2d& p = t.texlets[id.value].pixel;
+        const int u = std::clamp(static_cast<int>(std::lround(p.x())), 0, gt.ids.cols - 1);
+        const int v = std::clamp(static_cast<int>(std::lround(p.y())), 0, gt.ids.rows - 1);
+        ++votes[gt.ids.at<std::uint16_t>(v, u)];
+      }
+      int best = 0, most = 0;
+      for (const auto& [id, n] : votes) {
+        if (n > most) best = id, most = n;
+      }
+      surfling_gt.push_back(best);
+    }
+    out["gt"] = {{"foreign_texlets", truth.foreign_texlets},
+                 {"objects", std::move(objects)},
+                 {"surfling_gt", std::move(surfling_gt)}};
   }
   return out;
 }

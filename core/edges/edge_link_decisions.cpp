@@ -135,9 +135,8 @@ EdgeLinkDecisions RecordEdgeLinkDecisions(const std::vector<LineSegment3D>& segm
       std::max(contour_options.max_link_distance, contour_options.max_gap_distance) * max_len;
   std::vector<int> by_x(n);
   std::iota(by_x.begin(), by_x.end(), 0);
-  std::sort(by_x.begin(), by_x.end(), [&](int p, int q) {
-    return segments[p].position.x() < segments[q].position.x();
-  });
+  std::sort(by_x.begin(), by_x.end(),
+            [&](int p, int q) { return segments[p].position.x() < segments[q].position.x(); });
   for (int s = 0; s < n; ++s) {
     const int p = by_x[s];
     for (int t = s + 1; t < n; ++t) {
@@ -158,7 +157,7 @@ EdgeLinkDecisions RecordEdgeLinkDecisions(const std::vector<LineSegment3D>& segm
         case ContourLinkTest::kAngle:
         case ContourLinkTest::kTurn:
           // Beyond max_link_distance only a straight gap link may join: the distance cut it.
-          l.fate = l.measure.gap ? ContourLinkFate::kDistance
+          l.fate = l.measure.gap                     ? ContourLinkFate::kDistance
                    : test == ContourLinkTest::kAngle ? ContourLinkFate::kAngle
                                                      : ContourLinkFate::kDirectionChange;
           break;
@@ -209,16 +208,17 @@ nlohmann::json EdgeLinkDecisionsToJson(const EdgeLinkDecisions& d) {
   const ContourOptions& co = d.contour_options;
   const RelationOptions& ro = d.relation_options;
   nlohmann::json link_thresholds = {
-      {"distance", Threshold("contours.max_link_distance", co.max_link_distance,
-                             "segment lengths")},
+      {"distance",
+       Threshold("contours.max_link_distance", co.max_link_distance, "segment lengths")},
       {"angle", Threshold("contours.max_link_angle", co.max_link_angle, "deg")},
       {"direction change",
        Threshold("contours.max_direction_change", co.max_direction_change, "deg")},
       {"colour", Threshold("contours.max_colour_distance", co.max_colour_distance, "Delta E")},
       {"short chain", Threshold("contours.min_segments", co.min_segments, "segments")},
-      {"gap", {{"distance", Threshold("contours.max_gap_distance", co.max_gap_distance,
-                                      "segment lengths")},
-               {"angle", Threshold("contours.max_gap_angle", co.max_gap_angle, "deg")}}}};
+      {"gap",
+       {{"distance",
+         Threshold("contours.max_gap_distance", co.max_gap_distance, "segment lengths")},
+        {"angle", Threshold("contours.max_gap_angle", co.max_gap_angle, "deg")}}}};
   nlohmann::json link_rows = nlohmann::json::array();
   for (const ContourLinkDecision& l : d.contour_links) {
     const ContourLinkMeasure& m = l.measure;
@@ -228,10 +228,10 @@ nlohmann::json EdgeLinkDecisionsToJson(const EdgeLinkDecisions& d) {
                                     Num(m.turn * kRadToDeg), Num(m.colour)));
   }
   nlohmann::json pair_thresholds = {
-      {"distance", {{"option", "relations.min_distance, relations.max_distance"},
-                    {"value", fmt::format("[{}, {}]", ro.min_distance * 1000,
-                                          ro.max_distance * 1000)},
-                    {"unit", "mm"}}},
+      {"distance",
+       {{"option", "relations.min_distance, relations.max_distance"},
+        {"value", fmt::format("[{}, {}]", ro.min_distance * 1000, ro.max_distance * 1000)},
+        {"unit", "mm"}}},
       {"collinear", Threshold("relations.min_joining_angle", ro.min_joining_angle, "deg")},
       {"coplanarity angle",
        Threshold("relations.max_coplanarity_angle", ro.max_coplanarity_angle, "deg")},
@@ -269,8 +269,7 @@ nlohmann::json EdgeLinkDecisionsToJson(const EdgeLinkDecisions& d) {
         {"counts", Counts<kContourPairFates, ContourPairFate>(
                        d.PairCounts(), static_cast<long>(d.contour_pairs.size()))},
         {"columns",
-         {"a", "b", "fate", "distance_mm", "joining_angle_deg", "coplanarity_angle_deg",
-          "colour"}},
+         {"a", "b", "fate", "distance_mm", "joining_angle_deg", "coplanarity_angle_deg", "colour"}},
         {"rows", std::move(pair_rows)}}}};
 }
 

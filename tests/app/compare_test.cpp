@@ -58,9 +58,9 @@ TEST(ReportCompare, ListsTheChangedOptionAndBothRunsSurfacesWithTheirCounts) {
   const fs::path dir = testing::ScratchDir();
   const auto a = RunEcvgrasp("report " + Quote(kScene) + " --out " + Quote(dir / "a") + kQuick);
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  const auto b = RunEcvgrasp("report " + Quote(kScene) + " --out " + Quote(dir / "b") + kQuick +
-                             " --set surfaces.max_normal_angle_deg=5 --compare " +
-                             Quote(dir / "a"));
+  const auto b =
+      RunEcvgrasp("report " + Quote(kScene) + " --out " + Quote(dir / "b") + kQuick +
+                  " --set surfaces.max_normal_angle_deg=5 --compare " + Quote(dir / "a"));
   ASSERT_EQ(b.exit_code, 0) << b.err;
   const fs::path pa = dir / "a" / "scenes" / "saltbox-teabox-touching";
   const fs::path pb = dir / "b" / "scenes" / "saltbox-teabox-touching";
@@ -86,9 +86,8 @@ TEST(ReportCompare, ListsTheChangedOptionAndBothRunsSurfacesWithTheirCounts) {
   EXPECT_GT(cv::norm(mine, own, cv::NORM_INF), 0) << "the two runs' surfaces look the same";
 
   const nlohmann::json ha = ReadJson(pa / "hierarchy.json"), hb = ReadJson(pb / "hierarchy.json");
-  EXPECT_EQ(CountRow(page, "surfaces"),
-            std::make_pair(static_cast<long>(hb["surfaces"].size()),
-                           static_cast<long>(ha["surfaces"].size())));
+  EXPECT_EQ(CountRow(page, "surfaces"), std::make_pair(static_cast<long>(hb["surfaces"].size()),
+                                                       static_cast<long>(ha["surfaces"].size())));
   EXPECT_EQ(CountRow(page, "texlets_in_surfaces"),
             std::make_pair(TexletsInSurfaces(hb), TexletsInSurfaces(ha)));
   EXPECT_GT(hb["surfaces"].size(), ha["surfaces"].size()) << "5 deg should split more";
@@ -106,8 +105,8 @@ TEST(ReportCompare, ListsTheChangedOptionAndBothRunsSurfacesWithTheirCounts) {
   EXPECT_NE(Slurp(dir / "c" / "scenes" / "saltbox-teabox-touching" / "index.html")
                 .find("No option differs."),
             std::string::npos);
-  const auto an = RunEcvgrasp("analyze " + Quote(kScene) + " --out " + Quote(dir / "an") +
-                              kQuick + " --set surfaces.max_normal_angle_deg=5");
+  const auto an = RunEcvgrasp("analyze " + Quote(kScene) + " --out " + Quote(dir / "an") + kQuick +
+                              " --set surfaces.max_normal_angle_deg=5");
   ASSERT_EQ(an.exit_code, 0) << an.err;
   const auto d = RunEcvgrasp("report " + Quote(kScene) + " --out " + Quote(dir / "d") + kQuick +
                              " --compare " + Quote(dir / "an"));

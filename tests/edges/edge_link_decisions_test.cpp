@@ -171,9 +171,8 @@ TEST_F(EdgeLinks, ContourPairCountsAddUpToEveryPairOfContoursAndKeptOnesAreTheHi
     const std::string fate = p["fates"][static_cast<int>(r[2])];
     const std::pair<int, int> key{static_cast<int>(r[0]), static_cast<int>(r[1])};
     // The centres' distance, independently from hierarchy.json.
-    const double d = (Vec(h["contours"][key.first]["centre"]) -
-                      Vec(h["contours"][key.second]["centre"]))
-                         .norm();
+    const double d =
+        (Vec(h["contours"][key.first]["centre"]) - Vec(h["contours"][key.second]["centre"])).norm();
     EXPECT_NEAR(r[3], d * 1000, 0.006);
     if (fate == "kept") {
       ++kept;
@@ -199,7 +198,8 @@ TEST_F(EdgeLinks, ContourPairCountsAddUpToEveryPairOfContoursAndKeptOnesAreTheHi
     }
   }
   EXPECT_EQ(kept, static_cast<long>(h["contour_pairs"].size()));
-  std::printf("contour pairs considered: %zu, counts %s\n", rows.size(), p["counts"].dump().c_str());
+  std::printf("contour pairs considered: %zu, counts %s\n", rows.size(),
+              p["counts"].dump().c_str());
   std::printf("edge_links.json: %zu bytes\n", run_->links.dump().size());
 }
 
