@@ -410,9 +410,10 @@
       groups[kind][f].appendChild(sv('line', { x1: a[0], y1: a[1], x2: b[0], y2: b[1] }));
     });
   });
-  // Shown at first: the cut segment links and the contour pairs themselves (the other contour
-  // pairs are many: every pair of contours).
-  function shownAtFirst(kind, f) { return kind === 'link' ? f !== 'kept' : f === 'kept'; }
+  // Shown at first: the cut segment links but the many cut by distance (every pair between
+  // max_link_distance and max_gap_distance that is not a straight continuation), and the contour
+  // pairs themselves (the other contour pairs are many: every pair of contours).
+  function shownAtFirst(kind, f) { return kind === 'link' ? f !== 'kept' && f !== 'distance' : f === 'kept'; }
   ['link', 'pair'].forEach(function (kind) {
     Object.keys(groups[kind]).forEach(function (f) {
       groups[kind][f].style.display = shownAtFirst(kind, f) ? '' : 'none';
