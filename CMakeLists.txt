@@ -11,11 +11,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ECVGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets of every reader (tests/fuzz, scripts/fuzz.sh): clang only; everything is
+# compiled with coverage instrumentation and ASan + UBSan, the fuzz_<target> executables link
+# libFuzzer's main.
+option(ECVGRASP_FUZZ "Build the libFuzzer targets (clang; -fsanitize=fuzzer,address,undefined)" OFF)
 option(ECVGRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ECVGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 if(ECVGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(ECVGRASP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ECVGRASP_FUZZ needs clang (CXX=clang++-14 CC=clang-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

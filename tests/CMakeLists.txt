@@ -69,6 +69,6 @@ endfunction()
 
 add_subdirectory(testing)
 foreach(dir common geometry io scene stereo edges texture hand grasp sim evaluation render app
-    browser)
+    browser fuzz)
   add_subdirectory(${dir})
 endforeach()

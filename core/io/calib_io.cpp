@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <opencv2/core/eigen.hpp>
 #include <sstream>
 
 #include "core/common/errors.h"
+#include "core/io/read_file.h"
 
 namespace ecvgrasp {
 namespace {
@@ -259,14 +261,8 @@ CalibrationFile ReadMiddleburyCalib(const std::filesystem::path& file) {
   return out;
 }
 
-}  // namespace
-
-CalibrationFile ReadCalibration(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw InputError(file.string(), "", "calibration file not found");
-  }
-  if (IsMiddleburyCalib(file)) return ReadMiddleburyCalib(file);
+// calib.yml through OpenCV's FileStorage.
+CalibrationFile ReadFileStorageCalib(const std::filesystem::path& file) {
   cv::FileStorage fs;
   try {
     fs.open(file.string(), cv::FileStorage::READ);
@@ -354,6 +350,40 @@ CalibrationFile ReadCalibration(const std::filesystem::path& file) {
     out.rig.table_plane_in_cam = p / n;
   }
   return out;
+}
+
+}  // namespace
+
+// Calibration files are a few kilobytes; OpenCV's parser holds the whole file.
+constexpr std::uintmax_t kMaxCalibrationBytes = 1 << 20;
+
+CalibrationFile ReadCalibration(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError(file.string(), "", "calibration file not found");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec || size > kMaxCalibrationBytes) {
+    throw InputError(
+        file.string(), "",
+        fmt::format("calibration file is {}, more than the {} this reader accepts",
+                    ByteSize(static_cast<size_t>(size)), ByteSize(kMaxCalibrationBytes)));
+  }
+  if (IsMiddleburyCalib(file)) return ReadMiddleburyCalib(file);
+  // OpenCV's FileStorage throws cv::Exception (a node of the wrong kind) and standard
+  // exceptions (std::length_error on a damaged string) from any access: all are the file's
+  // fault (found by tests/fuzz).
+  try {
+    return ReadFileStorageCalib(file);
+  } catch (const InputError&) {
+    throw;
+  } catch (const cv::Exception& e) {
+    throw InputError(file.string(), "",
+                     "malformed calibration file (OpenCV FileStorage): " + e.err);
+  } catch (const std::exception& e) {
+    throw InputError(file.string(), "",
+                     std::string("malformed calibration file (OpenCV FileStorage): ") + e.what());
+  }
 }
 
 void WriteCalibration(const std::filesystem::path& file, const StereoRig& rig) {

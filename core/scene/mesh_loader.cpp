@@ -124,8 +124,21 @@ void CheckElementCounts(const std::string& where, const char* format, double ver
 void CheckPlyHeader(const std::string& bytes, const std::string& where,
                     const MeshLoadOptions& options) {
   if (bytes.compare(0, 3, "ply") != 0) return;  // assimp reports
-  const size_t end = bytes.find("end_header");
-  // assimp 5.2's PLY reader runs past the end of a header without end_header (a crash).
+  // assimp 5.2's PLY reader runs past the end of a header without end_header (a crash), and
+  // only sees end_header as a line of its own: "element face 10end_header" is not one.
+  size_t end = std::string::npos;
+  for (size_t line = 0; line < bytes.size();) {
+    const size_t start = bytes.find_first_not_of(" \t\r", line);
+    if (start != std::string::npos && bytes.compare(start, 10, "end_header") == 0 &&
+        (start + 10 == bytes.size() ||
+         std::isspace(static_cast<unsigned char>(bytes[start + 10])))) {
+      end = start;
+      break;
+    }
+    const size_t eol = bytes.find('\n', line);
+    if (eol == std::string::npos) break;
+    line = eol + 1;
+  }
   if (end == std::string::npos) throw InputError(where, "", "PLY header without end_header");
   const size_t body_start = bytes.find('\n', end);
   const size_t body = body_start == std::string::npos ? 0 : bytes.size() - body_start - 1;
@@ -148,7 +161,13 @@ void CheckPlyHeader(const std::string& bytes, const std::string& where,
       ascii = t[1] == "ascii";
     } else if (t[0] == "element" && t.size() >= 3) {
       close_element();
-      count = std::max(0.0, Count(t[2]));
+      count = Count(t[2]);
+      // assimp reads the leading digits of "100000000m" and allocates for them.
+      if (count < 0) {
+        throw InputError(where, "",
+                         fmt::format("PLY header: element {} count '{}' is not a count",
+                                     OneLine(t[1]), OneLine(t[2])));
+      }
       item_bytes = item_tokens = 0;
       if (t[1] == "vertex") vertices += count;
       if (t[1] == "face") faces += count;
@@ -183,9 +202,15 @@ void CheckOffHeader(const std::string& bytes, const std::string& where,
     pos = eol + 1;
   }
   if (t.empty() || t[0].size() < 3 || t[0].compare(t[0].size() - 3, 3, "OFF") != 0) return;
-  if (t.size() < 3) return;
+  // nOFF states a dimension before the counts.
+  if (t.size() < 3 || (t[0].size() >= 4 && t[0][t[0].size() - 4] == 'n')) return;
   const double vertices = Count(t[1]), faces = Count(t[2]);
-  if (vertices < 0 || faces < 0) return;
+  if (vertices < 0 || faces < 0) {
+    // assimp would read the leading digits of "100000000m" and allocate for them.
+    throw InputError(where, "",
+                     fmt::format("OFF header: counts '{}' and '{}' are not counts", OneLine(t[1]),
+                                 OneLine(t[2])));
+  }
   const size_t body = pos < bytes.size() ? bytes.size() - pos : 0;
   // "x y z" per vertex, at least a count per face, each value a character and a separator.
   CheckElementCounts(where, "OFF", vertices, faces, 6 * vertices + 2 * faces - 1, body, options);
@@ -394,6 +419,46 @@ cv::Mat MaterialTexture(const aiScene& scene, const aiMaterial& material, const 
   return ReadTextureImage(texture_file, where, "", &texels_left);
 }
 
+// Reads the file without post-processing, checks every face (1 or more vertex indices, all in
+// range) and sets each mesh's primitive types from its faces, then post-processes with
+// `flags`. assimp's post-processing trusts what the readers produced, and a damaged file does
+// not hold what it declares: a binary PLY whose header lost a property gives faces without
+// indices under a mesh typed as polygons, and TriangulateProcess aborts on an assertion
+// (found by tests/fuzz; regression case tests/data/malformed/ply_empty_faces.json).
+const aiScene* ImportChecked(Assimp::Importer& importer, const fs::path& file, unsigned flags) {
+  const aiScene* raw = importer.ReadFile(file.string(), 0);
+  if (raw == nullptr) return nullptr;
+  // The importer owns the scene it allocated; only its interface hands it out as const.
+  aiScene* scene = const_cast<aiScene*>(raw);
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    aiMesh* mesh = scene->mMeshes ? scene->mMeshes[i] : nullptr;
+    if (mesh == nullptr || mesh->mFaces == nullptr) continue;  // ValidateDataStructure reports
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      const unsigned n = face.mNumIndices;
+      if (n == 0 || face.mIndices == nullptr) {
+        throw InputError(file.string(), "",
+                         fmt::format("cannot read mesh: face {} of mesh {} has no vertices", f, i));
+      }
+      for (unsigned k = 0; k < n; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          throw InputError(file.string(), "",
+                           fmt::format("cannot read mesh: face {} of mesh {} names vertex {} of "
+                                       "{}",
+                                       f, i, face.mIndices[k], mesh->mNumVertices));
+        }
+      }
+      if (n == 1) types |= aiPrimitiveType_POINT;
+      if (n == 2) types |= aiPrimitiveType_LINE;
+      if (n == 3) types |= aiPrimitiveType_TRIANGLE;
+      if (n > 3) types |= aiPrimitiveType_POLYGON;
+    }
+    mesh->mPrimitiveTypes = types;
+  }
+  return importer.ApplyPostProcessing(flags);
+}
+
 }  // namespace
 
 std::vector<MeshPart> LoadMeshFile(const fs::path& mesh_file, const MeshLoadOptions& options) {
@@ -432,7 +497,7 @@ std::vector<MeshPart> LoadMeshFile(const fs::path& mesh_file, const MeshLoadOpti
                          aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                          aiProcess_SortByPType | aiProcess_FlipUVs |
                          aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(mesh_file.string(), flags);
+  const aiScene* scene = ImportChecked(importer, mesh_file, flags);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || !scene->HasMeshes()) {
     const std::string error = importer.GetErrorString();
     throw InputError(where, "",
@@ -452,7 +517,7 @@ std::vector<MeshPart> LoadMeshFile(const fs::path& mesh_file, const MeshLoadOpti
     return false;
   };
   if (has_bad_normals(*scene)) {
-    scene = importer.ReadFile(mesh_file.string(), flags | aiProcess_RemoveComponent);
+    scene = ImportChecked(importer, mesh_file, flags | aiProcess_RemoveComponent);
     if (scene == nullptr || !scene->HasMeshes()) {
       throw InputError(where, "", fmt::format("cannot read mesh: {}", importer.GetErrorString()));
     }

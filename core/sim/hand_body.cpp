@@ -49,7 +49,7 @@ std::unique_ptr<btCollisionShape> LeafShape(const CollisionShape& s, double marg
 
 HandBody::HandBody(BulletWorld& world, const HandModel& model,
                    const Eigen::Isometry3d& world_from_hand, const JointVector& q_in)
-    : model_(&model), world_(&world) {
+    : model_(&model) {
   const std::vector<LinkSpec>& links = model.links;
   assert(!links.empty() && links[0].parent == -1);
   const int n = static_cast<int>(links.size()) - 1;

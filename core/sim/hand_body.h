@@ -71,7 +71,6 @@ class HandBody {
 
  private:
   const HandModel* model_;
-  BulletWorld* world_;
   btMultiBody* body_ = nullptr;
   std::vector<int> mb_link_;  // model link -> multibody link (-1 for the palm)
   std::vector<btMultiBodyLinkCollider*> colliders_;

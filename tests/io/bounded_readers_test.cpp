@@ -6,6 +6,7 @@
 #include <zlib.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
@@ -15,6 +16,7 @@
 #include "core/io/image_io.h"
 #include "core/io/json_file.h"
 #include "core/io/read_file.h"
+#include "tests/testing/peak_memory.h"
 #include "tests/testing/test_paths.h"
 
 namespace ecvgrasp {
@@ -83,6 +85,28 @@ TEST(ImageHeader, HugeClaimedSizeIsRefusedBeforeDecoding) {
             std::string::npos);
   EXPECT_NE(ErrorOf([] { ReadImageHeader(PngClaiming(0, 10), "", "", ""); }).find("zero size"),
             std::string::npos);
+}
+
+TEST(ImageFiles, HugeHeaderAndNonImageCostNothingToRefuse) {
+  // Bound (issue 12 item 4): a PNG claiming 100,000 x 100,000 RGB pixels (30 GB decoded) and
+  // a text file named .png are refused by the whole file reader under 16 MB and 1 s of CPU.
+  const fs::path dir = testing::ScratchDir();
+  Write(dir / "huge.png", PngClaiming(100000, 100000));
+  Write(dir / "text.png", "This is a text file, not an image.\n");
+  for (const char* name : {"huge.png", "text.png"}) {
+    SCOPED_TRACE(name);
+    std::string e;
+    const testing::WorkCost cost = testing::MeasureWork([&] {
+      e = ErrorOf([&] { ReadImageFile(dir / name, cv::IMREAD_COLOR, "scene.json", "file"); });
+    });
+    std::printf("%s: %.1f MB peak, %.3f s CPU\n", name, cost.peak_mb, cost.cpu_seconds);
+    EXPECT_NE(e.find(std::string(name) == "huge.png" ? "is 100000 x 100000 px"
+                                                     : "not an image in a supported format"),
+              std::string::npos)
+        << e;
+    EXPECT_LT(cost.peak_mb, 16);
+    EXPECT_LT(cost.cpu_seconds, 1);
+  }
 }
 
 TEST(ImageHeader, TextAndUnsupportedFormatsAreRefused) {

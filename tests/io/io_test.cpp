@@ -53,6 +53,38 @@ TEST(Calibration, RoundTripKeepsEveryField) {
 // calib.yml carries the rectified projection matrices P1 = K [I | 0] and P2 = K [I | -B e_x]
 // (OpenCV's stereoRectify convention, P2(0,3) = -fx B), and a file with only P1 and P2 (no K,
 // no baseline) reads back as the same rig.
+// Damaged calibration files the fuzz targets found (tests/data/malformed/calib/cases.json):
+// OpenCV's FileStorage threw cv::Exception and std::length_error out of the reader; each is an
+// InputError naming the file. A file above 1 MB is refused before OpenCV reads it.
+TEST(Calibration, DamagedFilesAreInputErrors) {
+  const fs::path dir = testing::SourceDir() / "tests" / "data" / "malformed" / "calib";
+  const nlohmann::json cases = ReadJsonFile(dir / "cases.json");
+  ASSERT_GE(cases.size(), 2u);
+  for (const auto& c : cases) {
+    const std::string file = c.at("file").get<std::string>();
+    SCOPED_TRACE(file);
+    try {
+      ReadCalibration(dir / file);
+      ADD_FAILURE() << "read without error";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(file + ": malformed"), std::string::npos) << what;
+      EXPECT_NE(what.find(c.at("what_substring").get<std::string>()), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+  const fs::path big = testing::ScratchDir() / "calib.yml";
+  std::ofstream(big) << "%YAML:1.0\n---\n" << std::string(2 << 20, '#') << "\n";
+  try {
+    ReadCalibration(big);
+    ADD_FAILURE() << "read without error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("calibration file is 2.0 MB, more than the 1.0 MB"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Calibration, P1AndP2AreWrittenAndReadBack) {
   const fs::path dir = testing::ScratchDir();
   StereoRig rig;

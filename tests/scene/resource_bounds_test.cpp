@@ -5,14 +5,17 @@
 // end in a clear InputError, and values beyond the physical ranges are named by their path.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "core/common/errors.h"
 #include "core/scene/mesh_loader.h"
 #include "core/scene/scene_loader.h"
+#include "tests/testing/peak_memory.h"
 #include "tests/testing/test_paths.h"
 
 namespace ecvgrasp {
@@ -88,7 +91,15 @@ TEST(Bounds, HugeNumberArrayIsNamedAndTooLargeFileRefused) {
   numbers.reserve(8'000'010);
   for (int i = 0; i < 2'000'000; ++i) numbers += "0.5,";
   numbers += "0.5]";
-  const std::string e1 = ErrorOf([&] { LoadScene(SceneWith(dir, numbers)); });
+  const fs::path file = SceneWith(dir, numbers);
+  std::string e1;
+  // Bound: the parsed array (2 million JSON values of 16 bytes, plus the file's text) under
+  // 256 MB; measured 2026-12-18: see the printed figure.
+  const testing::WorkCost cost =
+      testing::MeasureWork([&] { e1 = ErrorOf([&] { LoadScene(file); }); });
+  std::printf("2 million numbers: %.0f MB peak, %.2f s CPU\n", cost.peak_mb, cost.cpu_seconds);
+  EXPECT_LT(cost.peak_mb, 256);
+  EXPECT_LT(cost.cpu_seconds, 20);
   EXPECT_NE(e1.find("camera.position: expected 3 elements, got 2000001"), std::string::npos)
       << e1.substr(0, 300);
   // Above the limit the file is refused before parsing.
@@ -143,6 +154,24 @@ TEST(MeshBounds, HeadersClaimingTenMillionTrianglesAreRefused) {
             std::string(12, '\0'));
   EXPECT_NE(ErrorOf([&] { LoadMeshFile(dir / "short.ply"); }).find("more than the file's"),
             std::string::npos);
+}
+
+TEST(MeshBounds, ATenMillionTriangleStlIsRefusedBeforeItIsRead) {
+  const fs::path dir = testing::ScratchDir();
+  // A real binary STL of 10^7 triangles (476.8 MB, written sparse: the triangles are zeros).
+  const uint32_t n = 10'000'000;
+  std::string head(80, '\0');
+  for (int k = 0; k < 4; ++k) head += static_cast<char>(n >> (8 * k));
+  Write(dir / "ten_million.stl", head);
+  ASSERT_EQ(::truncate((dir / "ten_million.stl").c_str(), 84 + 50LL * n), 0);
+  std::string e;
+  // Bound: refused from the file's size, reading nothing: under 16 MB and 1 s of CPU.
+  const testing::WorkCost cost =
+      testing::MeasureWork([&] { e = ErrorOf([&] { LoadMeshFile(dir / "ten_million.stl"); }); });
+  std::printf("10^7-triangle STL: %.1f MB peak, %.3f s CPU\n", cost.peak_mb, cost.cpu_seconds);
+  EXPECT_NE(e.find("file is 476.8 MB, more than the 64.0 MB"), std::string::npos) << e;
+  EXPECT_LT(cost.peak_mb, 16);
+  EXPECT_LT(cost.cpu_seconds, 1);
 }
 
 TEST(MeshBounds, GltfAccessorsAndNodeTreesAreChecked) {
