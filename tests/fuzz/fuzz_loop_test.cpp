@@ -58,7 +58,8 @@ TEST_P(FuzzLoop, ReadersOnlyThrowInputOrWorkErrors) {
       const std::string input = i < 0 ? seeds[seed] : mutator.Mutate(seeds[seed]);
       Save(scratch / "current.bin", input);
       const std::string id = std::to_string(seed) + ":" + std::to_string(i);
-      if (save && id == save) Save(scratch / ("saved-" + std::to_string(seed) + "-" + std::to_string(i) + ".bin"), input);
+      if (save && id == save)
+        Save(scratch / ("saved-" + std::to_string(seed) + "-" + std::to_string(i) + ".bin"), input);
       ++executions;
       try {
         target->run(reinterpret_cast<const uint8_t*>(input.data()), input.size());
@@ -66,9 +67,8 @@ TEST_P(FuzzLoop, ReadersOnlyThrowInputOrWorkErrors) {
         const std::string name =
             "failure-" + std::to_string(seed) + "-" + std::to_string(i) + ".bin";
         Save(scratch / name, input);
-        ADD_FAILURE() << target->name << ": seed " << seed << " mutation " << i
-                      << " threw a " << typeid(e).name() << " (" << e.what() << "); input in "
-                      << (scratch / name);
+        ADD_FAILURE() << target->name << ": seed " << seed << " mutation " << i << " threw a "
+                      << typeid(e).name() << " (" << e.what() << "); input in " << (scratch / name);
         ++failures;
       }
     }
@@ -104,7 +104,9 @@ TEST(FuzzMutator, DictionariesParseWithEscapes) {
   const std::vector<std::string> tokens = ReadDictionary(file);
   ASSERT_EQ(tokens.size(), 2u);
   EXPECT_EQ(tokens[0], "end_header");
-  EXPECT_EQ(tokens[1], std::string("\0\xff" "A\"", 4));
+  EXPECT_EQ(tokens[1], std::string("\0\xff"
+                                   "A\"",
+                                   4));
 }
 
 }  // namespace

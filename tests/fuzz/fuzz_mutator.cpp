@@ -10,13 +10,32 @@ namespace {
 
 // Replacements for a decimal number: beyond every range, at the limits of int and double,
 // not finite, negative zero, denormal.
-const char* const kExtremeNumbers[] = {
-    "-9223372036854775808", "9223372036854775807", "18446744073709551616", "2147483648",
-    "-2147483649", "4294967295", "65536", "1e308", "-1e308", "1e999", "-1e-320", "1e-300",
-    "0", "-0", "-1", "0.5", "NaN", "Infinity", "1e+20", "100000", "3.4e38", "16385"};
+const char* const kExtremeNumbers[] = {"-9223372036854775808",
+                                       "9223372036854775807",
+                                       "18446744073709551616",
+                                       "2147483648",
+                                       "-2147483649",
+                                       "4294967295",
+                                       "65536",
+                                       "1e308",
+                                       "-1e308",
+                                       "1e999",
+                                       "-1e-320",
+                                       "1e-300",
+                                       "0",
+                                       "-0",
+                                       "-1",
+                                       "0.5",
+                                       "NaN",
+                                       "Infinity",
+                                       "1e+20",
+                                       "100000",
+                                       "3.4e38",
+                                       "16385"};
 
-const uint32_t kExtremeWords[] = {0, 1, 0x7fffffffu, 0x80000000u, 0xffffffffu, 0xffffu,
-                                  0x10000u, 0x7f800000u /* +inf */, 0x7fc00000u /* NaN */};
+const uint32_t kExtremeWords[] = {0,           1,       0x7fffffffu, 0x80000000u,
+                                  0xffffffffu, 0xffffu, 0x10000u,    0x7f800000u /* +inf */,
+                                  0x7fc00000u /* NaN */};
 
 bool NumberChar(char c) {
   return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ||
@@ -93,7 +112,8 @@ void Mutator::MutateOnce(std::string& s) {
     }
     case 5:
     case 6:  // insert a dictionary token
-      if (!dictionary_.empty()) s.insert(Below(s.size() + 1), dictionary_[Below(dictionary_.size())]);
+      if (!dictionary_.empty())
+        s.insert(Below(s.size() + 1), dictionary_[Below(dictionary_.size())]);
       break;
     case 7: {  // replace a decimal number by an extreme value
       const size_t start = Below(s.size() + 1);

@@ -161,8 +161,8 @@ std::vector<std::string> MeshSeeds() {
              " 200 100 50\n";
   }
   for (const auto& q : quads) {
-    ascii += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " +
-             std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+    ascii += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) +
+             " " + std::to_string(q[3]) + "\n";
   }
   s.push_back(ascii);
   // OFF cube.
@@ -171,8 +171,8 @@ std::vector<std::string> MeshSeeds() {
     off += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
   }
   for (const auto& q : quads) {
-    off += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " +
-           std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+    off += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) +
+           " " + std::to_string(q[3]) + "\n";
   }
   s.push_back(off);
   // Binary STL, two triangles.
@@ -268,7 +268,8 @@ std::vector<std::string> ImageSeeds() {
   cv::randu(colour, 0, 255);
   cv::Mat grey(5, 7, CV_8UC1, cv::Scalar(90));
   cv::Mat deep(4, 4, CV_16UC1, cv::Scalar(40000));
-  for (const char* ext : {".png", ".jpg", ".bmp", ".ppm", ".tiff"}) s.push_back(Encoded(ext, colour));
+  for (const char* ext : {".png", ".jpg", ".bmp", ".ppm", ".tiff"})
+    s.push_back(Encoded(ext, colour));
   s.push_back(Encoded(".png", grey));
   s.push_back(Encoded(".pgm", grey));
   s.push_back(Encoded(".png", deep));
@@ -282,8 +283,7 @@ std::vector<std::string> ImageSeeds() {
 }
 
 std::vector<std::string> GraspSeeds() {
-  std::vector<std::string> s =
-      FilesIn(kSource / "tests" / "data" / "sim", {".json"});
+  std::vector<std::string> s = FilesIn(kSource / "tests" / "data" / "sim", {".json"});
   s.erase(std::remove_if(s.begin(), s.end(),
                          [](const std::string& t) {
                            return t.find("ecvgrasp-grasps/1") == std::string::npos;

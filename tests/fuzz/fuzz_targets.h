@@ -18,7 +18,7 @@
 namespace ecvgrasp::fuzz {
 
 struct FuzzTarget {
-  const char* name;                             // "scene", "mesh", ...
+  const char* name;                               // "scene", "mesh", ...
   void (*run)(const uint8_t* data, size_t size);  // the body
   std::vector<std::string> (*seeds)();            // the seed corpus (file bytes)
   const char* dict;                               // tests/fuzz/<dict>: the format's keys
