@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <opencv2/core/eigen.hpp>
+#include <regex>
 #include <sstream>
 
 #include "core/common/errors.h"
@@ -261,8 +262,31 @@ CalibrationFile ReadMiddleburyCalib(const std::filesystem::path& file) {
   return out;
 }
 
+// OpenCV allocates a matrix of the rows and cols a file states before reading its data: a
+// damaged calib.yml ("cols: +") ran out of memory (found by tests/fuzz). Calibration matrices
+// are at most 4 x 4, so every rows or cols value must be a small count.
+void CheckMatrixSizes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::regex size_key(R"re(^\s*"?(rows|cols)"?\s*:\s*([^,}\s]*))re");
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    std::smatch m;
+    if (!std::regex_search(line, m, size_key)) continue;
+    const std::string value = m[2];
+    if (value.empty() || value.size() > 2 ||
+        !std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+        std::stoi(value) < 1 || std::stoi(value) > 16) {
+      throw InputError(
+          file.string(), m[1].str(),
+          fmt::format("line {}: '{}' is not a matrix size in [1, 16]", number, OneLine(value)));
+    }
+  }
+}
+
 // calib.yml through OpenCV's FileStorage.
 CalibrationFile ReadFileStorageCalib(const std::filesystem::path& file) {
+  CheckMatrixSizes(file);
   cv::FileStorage fs;
   try {
     fs.open(file.string(), cv::FileStorage::READ);

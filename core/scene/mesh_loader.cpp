@@ -260,8 +260,24 @@ void CheckGltf(const std::string& bytes, bool binary, const std::string& where,
   std::string_view text(bytes);
   if (binary) {
     if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return;
+    // assimp allocates what the header and chunk headers claim before reading the chunks (a
+    // 229-byte file claiming a 1.8 GB chunk ran out of memory; found by tests/fuzz).
+    if (Le32(bytes, 8) > bytes.size()) {
+      throw InputError(where, "",
+                       fmt::format("GLB header claims {} bytes, more than the file's {}",
+                                   Le32(bytes, 8), bytes.size()));
+    }
+    for (size_t at = 12; at + 8 <= bytes.size();) {
+      const size_t chunk = Le32(bytes, at);
+      if (chunk > bytes.size() - at - 8) {
+        throw InputError(where, "",
+                         fmt::format("GLB chunk at byte {} claims {} bytes, more than the file's "
+                                     "{} hold",
+                                     at, chunk, bytes.size()));
+      }
+      at += 8 + chunk;
+    }
     const size_t length = Le32(bytes, 12);
-    if (length > bytes.size() - 20) return;
     text = text.substr(20, length);
   }
   if (text.size() > kMaxJsonBytes) {

@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "core/common/errors.h"
+#include "core/io/read_file.h"
 
 namespace ecvgrasp {
 
@@ -127,26 +128,29 @@ void WriteTrialFrames(const std::filesystem::path& file, const TrialFrames& fram
 }
 
 TrialFrames ReadTrialFrames(const std::filesystem::path& file) {
-  std::ifstream is(file, std::ios::binary);
-  if (!is) throw InputError(file.string(), "", "cannot open the frames file");
-  const std::string data((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  // A 2 s trial is about 20 KB; 256 MB holds hours.
+  const std::string data = ReadFileBytes(file, size_t{256} << 20);
   Reader r(data, file);
   if (r.Bytes(kMagicSize) != std::string(kMagic, kMagicSize)) {
     r.Fail("not an ecvgrasp-frames/1 file (bad magic)");
   }
   TrialFrames out;
   const auto bodies = r.U(4);
-  out.joint_count = static_cast<int>(r.U(4));
+  const auto joints = r.U(4);
   const auto count = r.U(4);
   out.frame_rate = r.F64();
-  if (bodies > 4096 || out.joint_count > 64) r.Fail("implausible body or joint count");
+  // Checked before the cast: 0x82007be read as an int was negative (found by tests/fuzz).
+  if (bodies > 4096 || joints > 64) r.Fail("implausible body or joint count");
+  out.joint_count = static_cast<int>(joints);
   for (std::uint64_t b = 0; b < bodies; ++b) out.body_names.push_back(r.Bytes(r.U(2)));
   const size_t frame_bytes = 5 + 4 * out.joint_count + 28 * bodies;
   if (count > (data.size() / frame_bytes) + 1) r.Fail("frame count larger than the file");
   out.frames.resize(count);
   for (Frame& f : out.frames) {
     f.time = r.F32();
-    f.phase = static_cast<TrialPhase>(r.U(1));
+    const auto phase = r.U(1);
+    if (phase > static_cast<std::uint64_t>(TrialPhase::kEnd)) r.Fail("unknown trial phase");
+    f.phase = static_cast<TrialPhase>(phase);
     f.joints.resize(out.joint_count);
     for (float& j : f.joints) j = r.F32();
     f.poses.resize(bodies);

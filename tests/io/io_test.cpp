@@ -54,8 +54,9 @@ TEST(Calibration, RoundTripKeepsEveryField) {
 // (OpenCV's stereoRectify convention, P2(0,3) = -fx B), and a file with only P1 and P2 (no K,
 // no baseline) reads back as the same rig.
 // Damaged calibration files the fuzz targets found (tests/data/malformed/calib/cases.json):
-// OpenCV's FileStorage threw cv::Exception and std::length_error out of the reader; each is an
-// InputError naming the file. A file above 1 MB is refused before OpenCV reads it.
+// OpenCV's FileStorage threw cv::Exception and std::length_error out of the reader, and
+// allocated for a matrix size it could not read ("cols: +", 2 GB); each is an InputError naming
+// the file. A file above 1 MB is refused before OpenCV reads it.
 TEST(Calibration, DamagedFilesAreInputErrors) {
   const fs::path dir = testing::SourceDir() / "tests" / "data" / "malformed" / "calib";
   const nlohmann::json cases = ReadJsonFile(dir / "cases.json");
@@ -68,7 +69,7 @@ TEST(Calibration, DamagedFilesAreInputErrors) {
       ADD_FAILURE() << "read without error";
     } catch (const InputError& e) {
       const std::string what = e.what();
-      EXPECT_NE(what.find(file + ": malformed"), std::string::npos) << what;
+      EXPECT_NE(what.find(file + ": "), std::string::npos) << what;
       EXPECT_NE(what.find(c.at("what_substring").get<std::string>()), std::string::npos) << what;
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     }

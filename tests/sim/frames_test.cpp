@@ -43,6 +43,37 @@ TEST(TrialFrames, RoundTripIsExactAndTheSizeIsTheDocumentedOne) {
   EXPECT_EQ(std::filesystem::file_size(file), 36u + 41u + 4u * (5 + 28 + 84));
 }
 
+// Found by tests/fuzz: a joint count of 0x82007be (negative as an int) overflowed the frame size
+// (undefined behaviour) and resized the joint vectors to a negative size; a phase byte beyond
+// the phases.
+TEST(TrialFrames, DamagedCountsAndPhasesAreInputErrors) {
+  const std::filesystem::path file =
+      testing::SourceDir() / "tests/data/malformed/frames/joint_count_overflow.frames";
+  try {
+    ReadTrialFrames(file);
+    ADD_FAILURE() << "read without error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("implausible body or joint count"), std::string::npos)
+        << e.what();
+  }
+  TrialFrames t;
+  t.body_names = {"palm"};
+  Frame f;
+  f.joints.assign(7, 0.f);
+  f.poses.resize(1);
+  t.frames = {f};
+  std::string bytes = EncodeTrialFrames(t);
+  bytes[16 + 12 + 8 + 2 + 4 + 4] = 9;  // the first frame's phase, after its time
+  const std::filesystem::path bad = testing::ScratchDir() / "phase.frames";
+  std::ofstream(bad, std::ios::binary) << bytes;
+  try {
+    ReadTrialFrames(bad);
+    ADD_FAILURE() << "read without error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown trial phase"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TrialFrames, TruncatedAndForeignFilesAreInputErrorsNamingTheFile) {
   const auto dir = testing::ScratchDir();
   WriteTrialFrames(dir / "ok.frames", Example());
