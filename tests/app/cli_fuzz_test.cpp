@@ -6,7 +6,8 @@
 // line on stderr, as its last line (lines before it can only be the log's own "ecvgrasp: "
 // lines); a run that fails leaves no output folder and no staging folder behind, and one that
 // succeeds leaves the rendered pair. ECVGRASP_CLI_FUZZ_SCENES=<n> sets the count (default 300,
-// what CI runs); the exit code counts are printed at the end.
+// what CI runs) and ECVGRASP_CLI_FUZZ_FIRST=<i> the first scene's index (default 0); the exit
+// code counts are printed at the end.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -235,9 +236,9 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
-int SceneCount() {
-  const char* env = std::getenv("ECVGRASP_CLI_FUZZ_SCENES");
-  return env ? std::atoi(env) : 300;
+int EnvInt(const char* name, int fallback) {
+  const char* env = std::getenv(name);
+  return env ? std::atoi(env) : fallback;
 }
 
 TEST(CliFuzz, MutatedScenesExitCleanlyWithoutPartialOutput) {
@@ -246,15 +247,17 @@ TEST(CliFuzz, MutatedScenesExitCleanlyWithoutPartialOutput) {
   fs::create_symlink(testing::ScenesDir() / "objects", scratch / "objects");
   const std::vector<json> bases = BaseScenes();
   ASSERT_GE(bases.size(), 10u);
-  const int count = SceneCount();
+  // Scenes first .. first + count - 1: a long run can be split into pieces.
+  const int count = EnvInt("ECVGRASP_CLI_FUZZ_SCENES", 300);
+  const int start = EnvInt("ECVGRASP_CLI_FUZZ_FIRST", 0);
   std::map<std::string, int> outcomes;  // "exit 0", "exit 2", "signal 9", ...
   int extra_log_lines = 0;
   int failures = 0;
   // Two renders at a time (the machine's cores); each scene's mutation depends only on its
   // index, so the run is the same whatever the scheduling.
-  for (int first = 0; first < count && failures < 10; first += 2) {
+  for (int first = start; first < start + count && failures < 10; first += 2) {
     std::vector<std::future<std::pair<std::string, RenderRun>>> jobs;
-    for (int i = first; i < std::min(count, first + 2); ++i) {
+    for (int i = first; i < std::min(start + count, first + 2); ++i) {
       jobs.push_back(std::async(std::launch::async, [&, i] {
         SceneMutator mutator(static_cast<uint32_t>(i) * 2654435761u + 12);
         const std::string text = mutator.Mutate(bases[i % bases.size()]);
@@ -320,8 +323,8 @@ TEST(CliFuzz, MutatedScenesExitCleanlyWithoutPartialOutput) {
   }
   std::string summary;
   for (const auto& [outcome, n] : outcomes) summary += outcome + ": " + std::to_string(n) + ", ";
-  std::printf("%d scenes: %s%d exit-2 runs with log lines before the error\n", count,
-              summary.c_str(), extra_log_lines);
+  std::printf("%d scenes from #%d: %s%d exit-2 runs with log lines before the error\n", count,
+              start, summary.c_str(), extra_log_lines);
   RecordProperty("outcomes", summary);
   // The mutations must reach both sides: scenes that still render and scenes refused.
   EXPECT_GT(outcomes["exit 0"], 0);
