@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/common/errors.h"
+#include "core/io/image_io.h"
 #include "core/io/read_file.h"
 
 namespace ecvgrasp {
@@ -85,8 +86,11 @@ cv::Size ReadImageSize(const cv::FileStorage& fs, const std::filesystem::path& f
   if (Has(fs, "image_width") || Has(fs, "image_height")) {
     const double w = ReadNumber(fs, file, "image_width");
     const double h = ReadNumber(fs, file, "image_height");
-    if (w < 16 || h < 16 || w != std::floor(w) || h != std::floor(h)) {
-      throw InputError(file.string(), "image_width", "image size must be whole pixels >= 16");
+    // Bounded before the cast to int: 4.8e17 was undefined behaviour (found by tests/fuzz).
+    if (!(w >= 16 && h >= 16 && w <= kMaxImageSide && h <= kMaxImageSide) ||
+        w != std::floor(w) || h != std::floor(h)) {
+      throw InputError(file.string(), "image_width",
+                       fmt::format("image size must be whole pixels in [16, {}]", kMaxImageSide));
     }
     return {static_cast<int>(w), static_cast<int>(h)};
   }
