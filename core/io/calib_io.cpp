@@ -87,8 +87,8 @@ cv::Size ReadImageSize(const cv::FileStorage& fs, const std::filesystem::path& f
     const double w = ReadNumber(fs, file, "image_width");
     const double h = ReadNumber(fs, file, "image_height");
     // Bounded before the cast to int: 4.8e17 was undefined behaviour (found by tests/fuzz).
-    if (!(w >= 16 && h >= 16 && w <= kMaxImageSide && h <= kMaxImageSide) ||
-        w != std::floor(w) || h != std::floor(h)) {
+    if (!(w >= 16 && h >= 16 && w <= kMaxImageSide && h <= kMaxImageSide) || w != std::floor(w) ||
+        h != std::floor(h)) {
       throw InputError(file.string(), "image_width",
                        fmt::format("image size must be whole pixels in [16, {}]", kMaxImageSide));
     }

@@ -56,7 +56,8 @@ TEST(Calibration, RoundTripKeepsEveryField) {
 // Damaged calibration files the fuzz targets found (tests/data/malformed/calib/cases.json):
 // OpenCV's FileStorage threw cv::Exception and std::length_error out of the reader, and
 // allocated for a matrix size it could not read ("cols: +", 2 GB), and an image width of 4.8e17
-// was cast to int (undefined behaviour); each is an InputError naming the file. A file above 1 MB is refused before OpenCV reads it.
+// was cast to int (undefined behaviour); each is an InputError naming the file. A file above 1 MB
+// is refused before OpenCV reads it.
 TEST(Calibration, DamagedFilesAreInputErrors) {
   const fs::path dir = testing::SourceDir() / "tests" / "data" / "malformed" / "calib";
   const nlohmann::json cases = ReadJsonFile(dir / "cases.json");
