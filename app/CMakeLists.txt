@@ -18,7 +18,7 @@ ecvgrasp_library(ecv_app SOURCES bench_command.cpp bench_report.cpp commands.cpp
                          ${EMBEDDED_CPP}
                  DEPS ecv_scene ecv_render_embree ecv_stereo ecv_edges ecv_texture ecv_overlay_gt
                       ecv_overlay_edges ecv_overlay_texture ecv_overlay_grasp ecv_grasp ecv_evaluation ecv_io ecv_sim
-                      ecv_render_osmesa spdlog::spdlog fmt::fmt)
+                      ecv_render_osmesa ecv_render_trial spdlog::spdlog fmt::fmt)
 target_include_directories(ecv_app SYSTEM PRIVATE ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(ecv_app PRIVATE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

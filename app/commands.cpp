@@ -346,9 +346,12 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     row.thumb_height = thumb.rows;
     row.objects = static_cast<int>(item.objects.size());
     if (index.count_columns.empty()) {
-      for (const auto& [name, value] : result.headline_counts) index.count_columns.push_back(name);
+      for (const StageCount& c : result.headline_counts) index.count_columns.push_back(c.name);
     }
-    for (const auto& [name, value] : result.headline_counts) row.counts.push_back(value);
+    for (const StageCount& c : result.headline_counts) {
+      row.counts.push_back(c.value);
+      row.count_of.push_back(c.of);
+    }
     row.seconds = SecondsSince(t0);
     row.bytes = FolderBytes(dir);
     index.rows.push_back(std::move(row));

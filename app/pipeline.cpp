@@ -8,6 +8,7 @@
 #include "core/common/options.h"
 #include "core/common/timer.h"
 #include "render/osmesa/report_views.h"
+#include "render/osmesa/trial_animation.h"
 
 namespace ecvgrasp {
 namespace {
@@ -24,11 +25,7 @@ ReportPictures RenderPictures(const RowPictures3D& p, InspectionRenderer& render
   out.frame_height = p.view.camera.height;
   out.frame_labels = p.frame_labels;
   out.frame_seconds = p.frame_seconds;
-  out.strip.create(out.frame_height, out.frame_width * p.frame_count, CV_8UC3);
-  for (int k = 0; k < p.frame_count; ++k) {
-    const cv::Mat image = renderer.Render(p.frame(k), p.view);
-    image.copyTo(out.strip(cv::Rect(k * out.frame_width, 0, out.frame_width, out.frame_height)));
-  }
+  out.strip = RenderStrip(renderer, p.view, p.frame_count, p.frame);
   return out;
 }
 
@@ -102,8 +99,9 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     if (stage.to_json) stage.to_json(state, result.hierarchy);
     if (stage.counts) {
       for (const StageCount& c : stage.counts(state)) {
-        result.summary.push_back({c.name, std::to_string(c.value)});
-        if (!c.headline.empty()) result.headline_counts.push_back({c.headline, c.value});
+        result.summary.push_back(
+            {c.name, c.of >= 0 ? fmt::format("{} / {}", c.value, c.of) : std::to_string(c.value)});
+        if (!c.headline.empty()) result.headline_counts.push_back({c.headline, c.value, "", c.of});
       }
     }
     if (draw_layers && stage.layers) {

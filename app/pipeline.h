@@ -81,10 +81,12 @@ struct PipelineState {
 };
 
 // One row of a scene's counts; `headline` (short) also makes it a column of the index page.
+// With `of` >= 0 the count is `value` of `of` (e.g. successes of attempts), shown "value / of".
 struct StageCount {
   std::string name;
   long value = 0;
   std::string headline = {};
+  long of = -1;
 };
 
 // Pictures of a table row (ReportTable::row_keys) drawn by the OSMesa renderer from one view:
@@ -133,10 +135,10 @@ struct PipelineStage {
 const std::vector<PipelineStage>& PipelineStages();
 
 struct AnalysisResult {
-  nlohmann::json hierarchy = nlohmann::json::object();         // hierarchy.json
-  std::vector<ReportLayer> layers;                             // report layers, in display order
-  std::vector<std::pair<std::string, std::string>> summary;    // counts and timings
-  std::vector<std::pair<std::string, long>> headline_counts;   // for the index table
+  nlohmann::json hierarchy = nlohmann::json::object();       // hierarchy.json
+  std::vector<ReportLayer> layers;                           // report layers, in display order
+  std::vector<std::pair<std::string, std::string>> summary;  // counts and timings
+  std::vector<StageCount> headline_counts;  // for the index table: name = the headline
   std::vector<std::pair<std::string, nlohmann::json>> files;   // beside hierarchy.json
   std::vector<std::pair<std::string, std::string>> raw_files;  // beside it too (CSV, binary)
   std::vector<ReportTable> tables;                             // scene page tables

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <mustache.hpp>
 #include <set>
 
@@ -265,26 +266,44 @@ void WriteIndexPage(const fs::path& out, const IndexInput& in) {
   double total_seconds = 0;
   std::uintmax_t total_bytes = 0;
   std::vector<long> total_counts(in.count_columns.size(), 0);
+  std::vector<long> total_of(in.count_columns.size(), -1);
+  // A count cell: its text and sort key ("3/5" sorts by 0.6; no attempts sorts first).
+  auto cell = [](long value, long of) -> nlohmann::json {
+    if (of < 0) return {{"text", std::to_string(value)}, {"key", std::to_string(value)}};
+    return {{"text", fmt::format("{}/{}", value, of)},
+            {"key", of > 0 ? fmt::format("{:.4f}", double(value) / of) : "-1"}};
+  };
   for (const IndexRow& r : in.rows) {
     const std::string category = r.category.empty() ? "uncategorised" : r.category;
     categories.insert(category);
     total_objects += r.objects;
     total_seconds += r.seconds;
     total_bytes += r.bytes;
+    nlohmann::json counts = nlohmann::json::array();
     for (size_t i = 0; i < r.counts.size() && i < total_counts.size(); ++i) {
+      const long of = i < r.count_of.size() ? r.count_of[i] : -1;
       total_counts[i] += r.counts[i];
+      if (of >= 0) total_of[i] = std::max(total_of[i], 0L) + of;
+      counts.push_back(cell(r.counts[i], of));
     }
     rows.push_back({{"name", r.name},
                     {"category", category},
                     {"file", r.file},
+                    {"file_name", fs::path(r.file).filename().string()},
                     {"page", r.page},
                     {"thumb", r.thumb},
                     {"thumb_width", r.thumb_width},
                     {"thumb_height", r.thumb_height},
                     {"objects", r.objects},
-                    {"counts", r.counts},
+                    {"counts", counts},
                     {"seconds", fmt::format("{:.1f}", r.seconds)},
                     {"megabytes", fmt::format("{:.2f}", r.bytes / 1e6)}});
+  }
+  nlohmann::json totals = nlohmann::json::array();
+  nlohmann::json columns = nlohmann::json::array();
+  for (size_t i = 0; i < total_counts.size(); ++i) {
+    totals.push_back(cell(total_counts[i], total_of[i]));
+    columns.push_back({{"name", in.count_columns[i]}, {"fraction", total_of[i] >= 0}});
   }
   const nlohmann::json data = {
       {"title", in.title},
@@ -293,10 +312,10 @@ void WriteIndexPage(const fs::path& out, const IndexInput& in) {
       {"seed", in.seed},
       {"command", in.command},
       {"overrides", in.overrides.empty() ? "none" : in.overrides},
-      {"count_columns", in.count_columns},
+      {"count_columns", columns},
       {"categories", categories},
       {"total_objects", total_objects},
-      {"total_counts", total_counts},
+      {"total_counts", totals},
       {"total_seconds", fmt::format("{:.1f}", total_seconds)},
       {"total_megabytes", fmt::format("{:.2f}", total_bytes / 1e6)},
       {"assets_kilobytes", fmt::format("{:.0f}", FolderBytes(out / "assets") / 1e3)},

@@ -61,7 +61,8 @@ struct IndexRow {
   std::string name, category, file, page, thumb;
   int thumb_width = 0, thumb_height = 0;  // px, so the page lays out before thumbnails load
   int objects = 0;
-  std::vector<long> counts;  // one per IndexInput::count_columns
+  std::vector<long> counts;    // one per IndexInput::count_columns
+  std::vector<long> count_of;  // per column: the whole a count is part of (shown "3 / 5"), or -1
   double seconds = 0;
   std::uintmax_t bytes = 0;  // the scene folder: page, images, animations, data files
 };

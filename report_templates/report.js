@@ -105,7 +105,8 @@
 })();
 
 // Row selection and animations: a table row with data-row-key shows the .selection block of
-// that key (a grasp from the side, its trial) and marks every row with the key, in any table.
+// that key (its contacts over the left image, a grasp from the side, its trial) and marks every
+// row with the key, in any table.
 // An animation is one strip of equally wide frames; the shown frame is the figure's
 // data-frame. Selecting a row starts its animations from frame 0; they loop until paused.
 (function () {
@@ -172,19 +173,100 @@
     players.push(Player(fig));
   });
 
+  // The selected grasp's contacts over the left image (grasp_contacts.js: pixel positions of
+  // the contacts and of a point 2 cm along each push direction), one marker and arrow per
+  // contact, zoomed onto the contacts. SVG user units are image pixels with pixel centres at
+  // integers (the camera model's convention): the image spans [-0.5, W - 0.5].
+  var contactData = window.ECVGRASP_DATA && window.ECVGRASP_DATA.grasp_contacts;
+  var SVG = 'http://www.w3.org/2000/svg';
+  var contactFigure = null;
+  function svgEl(tag, attrs) {
+    var e = document.createElementNS(SVG, tag);
+    for (var k in attrs) e.setAttribute(k, attrs[k]);
+    return e;
+  }
+  // The shown part of the image: the contacts and arrows with room around them, the image's
+  // aspect, at least a fifth of its width, inside the image where it fits.
+  function zoom(g, W, H) {
+    var us = [], vs = [];
+    g.contacts.forEach(function (c) { us.push(c.u, c.nu); vs.push(c.v, c.nv); });
+    if (us.length === 0) return [-0.5, -0.5, W, H];
+    var u0 = Math.min.apply(null, us), u1 = Math.max.apply(null, us);
+    var v0 = Math.min.apply(null, vs), v1 = Math.max.apply(null, vs);
+    var w = Math.min(W, Math.max(W / 5, 2.2 * (u1 - u0), 2.2 * (v1 - v0) * W / H));
+    var h = w * H / W;
+    var x = Math.min(Math.max((u0 + u1) / 2 - w / 2, -0.5), W - 0.5 - w);
+    var y = Math.min(Math.max((v0 + v1) / 2 - h / 2, -0.5), H - 0.5 - h);
+    return [x, y, w, h];
+  }
+  function showContacts(key, block) {
+    var g = contactData && contactData.grasps && contactData.grasps[key];
+    if (!g || !block) { if (contactFigure) contactFigure.hidden = true; return; }
+    var W = contactData.width, H = contactData.height;
+    if (!contactFigure) {
+      contactFigure = document.createElement('figure');
+      contactFigure.className = 'picture contacts-2d';
+      contactFigure.id = 'contacts-2d';
+      var stage = document.createElement('div');
+      stage.className = 'contacts-stage';
+      stage.appendChild(svgEl('svg', { preserveAspectRatio: 'xMidYMid slice' }));
+      contactFigure.appendChild(stage);
+      contactFigure.appendChild(document.createElement('figcaption'));
+    }
+    var svg = contactFigure.querySelector('svg');
+    svg.textContent = '';
+    var box = zoom(g, W, H);
+    svg.setAttribute('viewBox', box.join(' '));
+    var image = svgEl('image', { x: -0.5, y: -0.5, width: W, height: H, preserveAspectRatio: 'none' });
+    image.setAttribute('href', contactData.image);
+    svg.appendChild(image);
+    var r = box[2] / 60;  // marker size relative to the zoomed view
+    var defs = svgEl('defs', {});
+    var marker = svgEl('marker', { id: 'contact-arrow', viewBox: '0 0 10 10', refX: 8, refY: 5,
+                                   markerWidth: 4, markerHeight: 4, orient: 'auto-start-reverse' });
+    marker.appendChild(svgEl('path', { d: 'M 0 0 L 10 5 L 0 10 z', fill: '#fff', stroke: '#000', 'stroke-opacity': 0.6 }));
+    defs.appendChild(marker);
+    svg.appendChild(defs);
+    g.contacts.forEach(function (c, i) {
+      // A dark halo under a white arrow: visible on light and dark surfaces.
+      svg.appendChild(svgEl('line', { x1: c.u, y1: c.v, x2: c.nu, y2: c.nv, stroke: '#000',
+                                      'stroke-opacity': 0.6, 'stroke-width': r / 1.2 }));
+      svg.appendChild(svgEl('line', { x1: c.u, y1: c.v, x2: c.nu, y2: c.nv, stroke: '#fff',
+                                      'stroke-width': r / 2.5, 'marker-end': 'url(#contact-arrow)',
+                                      'class': 'contact-normal' }));
+    });
+    g.contacts.forEach(function (c, i) {
+      svg.appendChild(svgEl('circle', { cx: c.u, cy: c.v, r: r, fill: g.colour, stroke: '#fff',
+                                        'stroke-width': r / 3, 'class': 'contact', 'data-contact': i }));
+    });
+    var cap = contactFigure.querySelector('figcaption');
+    cap.textContent = '';
+    var b = document.createElement('b');
+    b.textContent = 'Grasp ' + g.id + ' (' + g.type + ') in the left image';
+    cap.appendChild(b);
+    cap.appendChild(document.createTextNode('. ' + g.contacts.length + ' contact(s), fingers ' +
+      g.contacts.map(function (c) { return c.finger; }).join(', ') +
+      '; arrows: 2 cm along each push direction' + (g.reachable ? '' : '; unreachable') +
+      '. Zoomed to ' + Math.round(box[2]) + ' × ' + Math.round(box[3]) + ' px of the image.'));
+    contactFigure.setAttribute('data-key', key);
+    block.insertBefore(contactFigure, block.firstChild);
+    contactFigure.hidden = false;
+  }
+
   function select(key) {
     rows.forEach(function (r) {
       var on = r.getAttribute('data-row-key') === key;
       r.classList.toggle('selected', on);
       r.setAttribute('aria-selected', on ? 'true' : 'false');
     });
-    var found = false;
+    var found = null;
     blocks.forEach(function (b) {
       var on = b.getAttribute('data-key') === key;
       b.hidden = !on;
-      found = found || on;
+      if (on) found = b;
     });
-    if (none) none.hidden = found;
+    showContacts(key, found);
+    if (none) none.hidden = found !== null;
     players.forEach(function (p) {
       var block = p.fig.closest('.selection');
       if (block && !block.hidden) { p.show(0); p.start(); } else { p.stop(); }

@@ -3,6 +3,8 @@
 // in the world frame when the calibration knows world_from_cam, else the left camera's.
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "app/stages/stages.h"
 #include "core/common/timer.h"
 #include "render/osmesa/grasp_drawing.h"
@@ -99,6 +101,42 @@ ReportTable GraspTable(const GraspSet& set) {
   return t;
 }
 
+double Round(double x) { return std::round(x * 100) / 100; }
+
+// The page's 2D drawing of a selected grasp: per grasp key, its contacts projected into the left
+// image (u, v: px, pixel centres at integers, as core/geometry's PinholeCamera) and the image
+// point 2 cm along each push direction (nu, nv); contacts behind the camera are left out.
+nlohmann::json GraspContactsData(const StereoFrame& frame, const GraspSet& set) {
+  const StereoRig& rig = frame.rig;
+  // The grasp set's frame is the views' world frame (the camera's when the rig has no pose).
+  const Eigen::Isometry3d cam_from_set = ViewWorldFromCam(rig).inverse();
+  nlohmann::json grasps = nlohmann::json::object();
+  for (const Grasp& g : set.grasps) {
+    nlohmann::json contacts = nlohmann::json::array();
+    for (const GraspContact& c : g.contacts) {
+      const Eigen::Vector3d p = cam_from_set * c.point;
+      const Eigen::Vector3d q = cam_from_set * (c.point + 0.02 * c.normal);
+      if (p.z() <= 1e-6 || q.z() <= 1e-6) continue;
+      const Eigen::Vector2d uv = rig.camera.Project(p), nuv = rig.camera.Project(q);
+      contacts.push_back(
+          {{"finger", c.finger == 13 ? std::string("1+3") : std::to_string(c.finger)},
+           {"u", Round(uv.x())},
+           {"v", Round(uv.y())},
+           {"nu", Round(nuv.x())},
+           {"nv", Round(nuv.y())}});
+    }
+    grasps[fmt::format("grasp-{}", g.id)] = {{"id", g.id},
+                                             {"type", ToString(g.type)},
+                                             {"colour", EgaColourHex(g.type)},
+                                             {"reachable", g.reachable},
+                                             {"contacts", contacts}};
+  }
+  return {{"image", "left.png"},
+          {"width", rig.camera.width},
+          {"height", rig.camera.height},
+          {"grasps", grasps}};
+}
+
 }  // namespace
 
 PipelineStage GraspStage() {
@@ -130,6 +168,10 @@ PipelineStage GraspStage() {
         {"grasps.json", GraspFileToJson(ToGraspFile(*state.grasps))}};
   };
   s.layers = [](const PipelineState& state) { return DrawGraspLayers(state.frame, *state.grasps); };
+  s.page_data = [](const PipelineState& state) {
+    return std::vector<std::pair<std::string, nlohmann::json>>{
+        {"grasp_contacts", GraspContactsData(state.frame, *state.grasps)}};
+  };
   s.layers_3d = [](const PipelineOptions& options, const PipelineState& state) {
     static const HandModel hand = MakeSdh2();
     const double mu = options.grasps.mu;

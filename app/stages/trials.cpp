@@ -6,10 +6,15 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <map>
+#include <memory>
+
 #include "app/stages/stages.h"
 #include "core/common/timer.h"
 #include "core/grasp/grasp.h"
 #include "core/sim/trial_io.h"
+#include "render/osmesa/grasp_drawing.h"
+#include "render/osmesa/trial_frames.h"
 #include "render/overlay/grasp_layers.h"
 
 namespace ecvgrasp {
@@ -120,6 +125,61 @@ ReportTable TrialTable(const SceneTrials& t) {
   return table;
 }
 
+// Every simulated grasp's trial as an animation of its recorded frames (at most
+// views.animation_frames of them, views.picture_width px wide, 4:3) from a 3/4 view on the side
+// of the grasp's side view, so the two pictures of a selected grasp are seen from one side.
+std::vector<RowPictures3D> TrialAnimations(const PipelineOptions& options,
+                                           const PipelineState& state) {
+  static const HandModel hand = MakeSdh2();
+  const SceneTrials& t = *state.trials;
+  auto scene = std::make_shared<AnimationScene>(*state.scene, hand);
+  std::map<int, const Grasp*> grasp_of;
+  for (const Grasp& g : state.grasps->grasps) grasp_of[g.id] = &g;
+  const StereoRig& rig = state.frame.rig;
+  const Eigen::Vector3d up = ViewUp(rig);
+  const Eigen::Vector3d eye_hint = ViewWorldFromCam(rig).translation();
+  const int width = options.views.picture_width;
+  const int height = std::max(16, width * 3 / 4);
+  std::vector<RowPictures3D> out;
+  for (size_t k = 0; k < t.results.size() && k < t.frames.size(); ++k) {
+    const TrialResult& r = t.results[k];
+    const TrialFrames& recorded = t.frames[k];
+    if (recorded.frames.empty()) continue;
+    // Seen from the grasp's side view's side (across its contacts), else the camera's.
+    Eigen::Vector3d toward_eye =
+        eye_hint - recorded.frames.front().poses.front().position.cast<double>();
+    const auto g = grasp_of.find(r.grasp_id);
+    if (g != grasp_of.end()) {
+      toward_eye =
+          -GraspView(*g->second, up, eye_hint, width, height).world_from_cam.linear().col(2);
+    }
+    auto animation = std::make_shared<TrialAnimation>(MakeTrialAnimation(
+        recorded, hand, state.scene->objects.size(), options.views.animation_frames));
+    RowPictures3D p;
+    p.key = fmt::format("grasp-{}", r.grasp_id);
+    p.id = fmt::format("grasp-{}-trial", r.grasp_id);
+    p.title = fmt::format("Trial of grasp {} ({}): {}, q_lift {:.3f}", r.grasp_id, r.type,
+                          ToString(r.outcome), r.q_lift);
+    p.caption = fmt::format(
+        "Outcome {} (VisGraB: {}), q_lift {:.3f}{}. {} of the {} recorded frames ({:.0f} Hz, "
+        "{:.2f} s simulated) in Bullet on the scene's true geometry; the table, the objects in "
+        "their mean colours, the SDH-2 in grey.",
+        ToString(r.outcome), VisGraBName(r.outcome, r.detail), r.q_lift,
+        r.detail.empty() ? "" : fmt::format(" ({})", r.detail), animation->poses.size(),
+        recorded.frames.size(), recorded.frame_rate, r.sim_seconds);
+    p.view = TrialView(*scene, animation->poses, up, toward_eye, width, height);
+    p.frame_count = static_cast<int>(animation->poses.size());
+    p.frame_labels = animation->labels;
+    if (animation->poses.size() > 1) {
+      p.frame_seconds = (animation->poses.back().time - animation->poses.front().time) /
+                        static_cast<double>(animation->poses.size() - 1);
+    }
+    p.frame = [scene, animation](int f) { return scene->Frame(animation->poses[f]); };
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::function<void(const TrialProgress&)> TrialProgressLog(const std::string& what) {
@@ -168,18 +228,33 @@ PipelineStage TrialStage() {
     if (!state.trials) return std::vector<ReportTable>{};
     return std::vector<ReportTable>{PerTypeTable(*state.trials), TrialTable(*state.trials)};
   };
+  s.pictures_3d = [](const PipelineOptions& options, const PipelineState& state) {
+    if (!state.trials || !state.scene || !state.grasps) return std::vector<RowPictures3D>{};
+    return TrialAnimations(options, state);
+  };
   s.counts = [](const PipelineState& state) {
     // The same rows with or without trials, so the index's columns line up.
     TrialSummary all;
     if (state.trials) all = SummariseByType(state.trials->results).at("all");
-    return std::vector<StageCount>{
+    std::vector<StageCount> counts = {
         {"trials simulated", all.trials, "trials"},
         {"trial attempts (no collision, reachable, no simulator failure)", all.attempts},
-        {"trial successes (no or low slip)", all.successes, "successes"},
+        {"trial successes (no or low slip) / attempts", all.successes, "successes", all.attempts},
         {"trials: collision at the start pose", all.outcomes[int(TrialOutcome::kCollision)]},
         {"trials: unreachable", all.outcomes[int(TrialOutcome::kUnreachable)]},
         {"trials: simulator failure", all.outcomes[int(TrialOutcome::kSimFailure)]},
     };
+    // Per type, successes of attempts: the index's per-type columns.
+    const std::map<std::string, TrialSummary> by_type = state.trials
+                                                            ? SummariseByType(state.trials->results)
+                                                            : std::map<std::string, TrialSummary>{};
+    for (EgaType type : kAllEgaTypes) {
+      const auto it = by_type.find(ToString(type));
+      const TrialSummary s = it == by_type.end() ? TrialSummary{} : it->second;
+      counts.push_back({fmt::format("{} trial successes / attempts", ToString(type)), s.successes,
+                        ToString(type), s.attempts});
+    }
+    return counts;
   };
   return s;
 }

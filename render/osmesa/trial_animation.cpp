@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/units.h"
+#include "core/geometry/pose.h"
 #include "render/osmesa/hand_drawing.h"
 #include "render/osmesa/layers_3d.h"
 
@@ -54,6 +56,69 @@ DrawList AnimationScene::Frame(const AnimationPose& pose) const {
   }
   AddHandLinks(draw, model_, pose.world_from_link, Rgba(0.55f, 0.57f, 0.62f, 1.0f));
   return draw;
+}
+
+Eigen::AlignedBox3d AnimationScene::MovingBounds(const AnimationPose& pose,
+                                                 const AnimationPose& rest) const {
+  DrawList moving;
+  AddHandLinks(moving, model_, pose.world_from_link, Rgba(1, 1, 1, 1));
+  for (size_t i = 0; i < scene_.objects.size() && i < pose.world_from_object.size(); ++i) {
+    const Eigen::Isometry3d& now = pose.world_from_object[i];
+    const Eigen::Isometry3d& before = i < rest.world_from_object.size()
+                                          ? rest.world_from_object[i]
+                                          : scene_.objects[i].world_from_object;
+    // 5 mm at the origin, or a rotation moving a point 10 cm away by as much.
+    const double moved = (now.translation() - before.translation()).norm() +
+                         0.1 * (now.linear() - before.linear()).norm();
+    if (moved <= 0.005) continue;
+    for (const MeshPart& part : scene_.objects[i].parts) {
+      moving.AddMesh(part.mesh, now, Rgba(1, 1, 1, 1));
+    }
+  }
+  return moving.bounds();
+}
+
+InspectionView TrialView(const AnimationScene& scene, const std::vector<AnimationPose>& poses,
+                         const Eigen::Vector3d& up, const Eigen::Vector3d& toward_eye, int width,
+                         int height, double elevation_deg, double margin) {
+  Eigen::AlignedBox3d box;
+  for (const AnimationPose& p : poses) {
+    // Each frame's movers, and where they were at the first frame.
+    box.extend(scene.MovingBounds(p, poses.front()));
+    box.extend(scene.MovingBounds(poses.front(), p));
+  }
+  if (box.isEmpty()) box.extend(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d centre = box.center();
+  const double radius = 0.5 * box.diagonal().norm() + margin;
+  Eigen::Vector3d side = toward_eye - toward_eye.dot(up) * up;
+  if (side.norm() < 1e-9) side = up.unitOrthogonal();
+  side.normalize();
+  InspectionView view;
+  view.id = "trial";
+  view.title = "trial";
+  view.camera.width = width;
+  view.camera.height = height;
+  const double half_fov_x = 25.0 * kDegToRad;
+  view.camera.fx = view.camera.fy = 0.5 * width / std::tan(half_fov_x);
+  view.camera.cx = 0.5 * width - 0.5;
+  view.camera.cy = 0.5 * height - 0.5;
+  const double half_fov =
+      std::atan(std::tan(half_fov_x) * std::min(width, height) / std::max(width, height));
+  const double distance = radius / std::sin(half_fov);
+  const double e = elevation_deg * kDegToRad;
+  view.world_from_cam =
+      LookAt(centre + distance * (std::cos(e) * side + std::sin(e) * up), centre, up);
+  return view;
+}
+
+cv::Mat RenderStrip(InspectionRenderer& renderer, const InspectionView& view, int frame_count,
+                    const std::function<DrawList(int)>& frame) {
+  const int w = view.camera.width, h = view.camera.height;
+  cv::Mat strip(h, w * std::max(frame_count, 0), CV_8UC3);
+  for (int k = 0; k < frame_count; ++k) {
+    renderer.Render(frame(k), view).copyTo(strip(cv::Rect(k * w, 0, w, h)));
+  }
+  return strip;
 }
 
 }  // namespace ecvgrasp

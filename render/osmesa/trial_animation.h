@@ -5,12 +5,16 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <functional>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
 #include "core/hand/sdh2.h"
 #include "core/scene/scene.h"
 #include "render/osmesa/draw_list.h"
+#include "render/osmesa/inspection_renderer.h"
+#include "render/osmesa/views.h"
 
 namespace ecvgrasp {
 
@@ -32,6 +36,9 @@ class AnimationScene {
   AnimationScene(const Scene& scene, const HandModel& model);
   // Objects beyond the pose's list stay where the scene puts them.
   DrawList Frame(const AnimationPose& pose) const;
+  // Bounds (m, world) of what moves in a frame: the hand's shapes and the objects whose pose
+  // differs from `rest` by more than 5 mm (e.g. the first frame's: the grasped object).
+  Eigen::AlignedBox3d MovingBounds(const AnimationPose& pose, const AnimationPose& rest) const;
 
  private:
   const Scene& scene_;
@@ -39,5 +46,20 @@ class AnimationScene {
   DrawList table_;
   std::vector<std::vector<Rgba>> part_colours_;  // per object, per part
 };
+
+// A 3/4 view of a trial: looking at the middle of everything that moves in `poses` (the
+// hand, the objects it moves, from their first pose on; AnimationScene::MovingBounds) from the
+// horizontal direction `toward_eye` (e.g. from a grasp's contacts towards its side view's eye),
+// `elevation_deg` above, far enough that the bounding sphere grown by `margin` m fits the
+// narrower side of a `width` x `height` px image with a 50 degree horizontal field of view.
+InspectionView TrialView(const AnimationScene& scene, const std::vector<AnimationPose>& poses,
+                         const Eigen::Vector3d& up, const Eigen::Vector3d& toward_eye, int width,
+                         int height, double elevation_deg = 25, double margin = 0.01);
+
+// Frames 0 .. frame_count-1 (`frame(k)`'s draw list) seen from `view`, side by side in one
+// CV_8UC3 BGR image frame_count x view.camera.width px wide: an animation's strip (a still
+// when frame_count is 1). Every frame is drawn on `renderer`'s one context.
+cv::Mat RenderStrip(InspectionRenderer& renderer, const InspectionView& view, int frame_count,
+                    const std::function<DrawList(int)>& frame);
 
 }  // namespace ecvgrasp

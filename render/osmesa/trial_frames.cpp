@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/osmesa/trial_frames.h"
 
+#include <fmt/format.h>
+
 #include <string>
 
 namespace ecvgrasp {
@@ -57,6 +59,17 @@ std::vector<AnimationPose> AnimationPoses(const TrialFrames& recorded, const Han
     out.push_back(std::move(pose));
   }
   return out;
+}
+
+TrialAnimation MakeTrialAnimation(const TrialFrames& recorded, const HandModel& model,
+                                  size_t object_count, int max_frames) {
+  TrialAnimation a;
+  a.picked = PickAnimationFrames(FrameTimes(recorded), max_frames);
+  a.poses = AnimationPoses(recorded, model, object_count, a.picked);
+  for (const AnimationPose& p : a.poses) {
+    a.labels.push_back(fmt::format("{:.2f} s \u00b7 {}", p.time, p.phase));
+  }
+  return a;
 }
 
 }  // namespace ecvgrasp

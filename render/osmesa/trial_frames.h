@@ -4,6 +4,7 @@
 // renderer itself stays free of core/sim and Bullet.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/hand/sdh2.h"
@@ -21,5 +22,15 @@ std::vector<double> FrameTimes(const TrialFrames& recorded);
 // the hand without the rest, and objects beyond it at the scene's pose).
 std::vector<AnimationPose> AnimationPoses(const TrialFrames& recorded, const HandModel& model,
                                           size_t object_count, const std::vector<size_t>& picked);
+
+// One trial as an animation: at most `max_frames` frames picked evenly over its time
+// (PickAnimationFrames), their poses, and a label per frame ("0.53 s · close").
+struct TrialAnimation {
+  std::vector<size_t> picked;  // indices into the recorded frames
+  std::vector<AnimationPose> poses;
+  std::vector<std::string> labels;
+};
+TrialAnimation MakeTrialAnimation(const TrialFrames& recorded, const HandModel& model,
+                                  size_t object_count, int max_frames);
 
 }  // namespace ecvgrasp

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
 // The report's 3D content end to end: every 3D layer's views written at the configured size,
-// the scene's glTF export (re-imported with assimp: the layer nodes, one node per scene object
-// and the table, meshes under every layer), byte-identical 3D outputs across runs, and a real
-// pair's 3D layers without the scene's true geometry.
+// every recorded trial's animation strip with its frames, the scene's glTF export (re-imported
+// with assimp: the layer nodes, one node per scene object and the table, meshes under every
+// layer), byte-identical 3D outputs and pictures across runs, and a real pair's 3D layers
+// without the scene's true geometry.
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -115,6 +119,35 @@ TEST(Report3D, SceneReportHasEveryLayerFromEveryViewAndAGltfExport) {
   }
   EXPECT_NE(Find(s->mRootNode, "Grasps (a hand per type)"), nullptr);
 
+  // Every recorded trial as an animation strip: min(views.animation_frames = 16, recorded)
+  // frames of 320 x 240 side by side, the count on the page; its grasp's contacts in the page
+  // data for the 2D drawing.
+  int strips = 0;
+  for (const auto& entry : fs::directory_iterator(page / "frames")) {
+    const std::string bytes = Slurp(entry.path());
+    ASSERT_GE(bytes.size(), 28u) << entry.path();
+    uint32_t recorded = 0;  // ecvgrasp-frames/1: frame_count after the magic and two counts
+    std::memcpy(&recorded, bytes.data() + 24, 4);
+    const std::string id = entry.path().stem().string();
+    const int expected = static_cast<int>(std::min<uint32_t>(16, recorded));
+    const fs::path strip = page / "pictures" / ("grasp-" + id + "-trial.jpg");
+    const cv::Mat image = cv::imread(strip.string());
+    ASSERT_FALSE(image.empty()) << strip;
+    EXPECT_EQ(image.cols, 320 * expected) << strip;
+    EXPECT_EQ(image.rows, 240) << strip;
+    EXPECT_NE(html.find("id=\"picture-grasp-" + id + "-trial\" data-frames=\"" +
+                        std::to_string(expected) + "\""),
+              std::string::npos)
+        << id;
+    ++strips;
+  }
+  EXPECT_GE(strips, 1);
+  const std::string contact_data = Slurp(page / "grasp_contacts.js");
+  for (const nlohmann::json& g : grasps) {
+    EXPECT_NE(contact_data.find("\"grasp-" + std::to_string(g["id"].get<int>()) + "\""),
+              std::string::npos);
+  }
+
   // Same inputs, same bytes: the 3D views and the glTF file.
   const auto r2 =
       RunEcvgrasp("report " + Quote(scene) + " --out " + Quote(dir / "b") + kSmallViews);
@@ -126,6 +159,10 @@ TEST(Report3D, SceneReportHasEveryLayerFromEveryViewAndAGltfExport) {
       const fs::path f = fs::path("layers") / layer / (view + ".png");
       EXPECT_EQ(Slurp(page / f), Slurp(page2 / f)) << f;
     }
+  }
+  for (const auto& entry : fs::directory_iterator(page / "pictures")) {
+    const fs::path f = fs::path("pictures") / entry.path().filename();
+    EXPECT_EQ(Slurp(page / f), Slurp(page2 / f)) << f;
   }
 }
 

@@ -20,7 +20,13 @@
 //     of class "injected"; with --literal TEXT, TEXT must show literally in the index's scene
 //     table and in each scene page's title, heading and category line.
 // Screenshots of what it saw go to --shots DIR (test artefacts: look at them).
+//   - a simulated trial (a row of the trial table that has an outcome) without its animation;
+//     an animation strip that does not load or is not frames x frame width wide; fewer than
+//     --min-animations N animations played over the whole report;
+//   - a selected grasp whose contacts are not drawn over the left image, or whose markers are
+//     not where the page data (grasp_contacts.js) projects them (1 image px).
 // Usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT] [--shots DIR]
+//                              [--min-animations N]
 import { chromium } from 'playwright-core';
 import crypto from 'node:crypto';
 import fs from 'node:fs';
@@ -33,12 +39,14 @@ const indexPath = args[0];
 let expectScenes = null;
 let expectLiteral = null;
 let shotsDir = null;
+let minAnimations = 0;
 for (let i = 1; i < args.length; i += 2) {
   if (args[i] === '--scenes') expectScenes = Number(args[i + 1]);
+  else if (args[i] === '--min-animations') minAnimations = Number(args[i + 1]);
   else if (args[i] === '--literal') expectLiteral = args[i + 1];
   else if (args[i] === '--shots') shotsDir = args[i + 1];
   else {
-    console.error(`usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT]; unknown ${args[i]}`);
+    console.error(`usage: node check_report.mjs <index.html> [--scenes N] [--literal TEXT] [--shots DIR] [--min-animations N]; unknown ${args[i]}`);
     process.exit(2);
   }
 }
@@ -178,7 +186,7 @@ if (expectLiteral) {
 
 const kHierarchyKeys = ['primitives2d', 'segments3d', 'contours', 'contour_pairs', 'texlets', 'surflings', 'surfaces'];
 
-let layersChecked = 0, viewsStepped = 0, filtersChecked = 0, animationsPlayed = 0;
+let layersChecked = 0, viewsStepped = 0, filtersChecked = 0, animationsPlayed = 0, contactsChecked = 0;
 for (const link of links) {
   await page.goto(link, { waitUntil: 'load' });
   await shot('scene-top');
@@ -364,6 +372,14 @@ for (const link of links) {
   const keys = await page.$$eval('tr[data-row-key]', (rs) => [...new Set(rs.map((r) => r.getAttribute('data-row-key')))]);
   const blocks = new Set(await page.$$eval('.selection[data-key]', (bs) => bs.map((b) => b.getAttribute('data-key'))));
   for (const k of keys) if (!blocks.has(k)) problems.push(`${link}: row ${k} has no pictures to show`);
+  // Every simulated trial (a trial-table row with an outcome) has its animation.
+  const simulated = await page.$$eval('table[data-table="trial-list"] tbody tr[data-row-key]', (rs) => rs
+    .filter((r) => r.cells[2] && !/^not simulated/.test(r.cells[2].textContent.trim()))
+    .map((r) => r.getAttribute('data-row-key')));
+  for (const k of simulated) {
+    const has = await page.$(`.selection[data-key="${k}"] figure.anim, .selection[data-key="${k}"] figure.picture[id$="-trial"]`);
+    if (!has) problems.push(`${link}: the simulated trial of ${k} has no animation`);
+  }
   const animKey = await page.$$eval('.selection[data-key]', (bs) => {
     const b = bs.find((x) => x.querySelector('figure.anim'));
     return b ? b.getAttribute('data-key') : null;
@@ -387,8 +403,56 @@ for (const link of links) {
     // What is on screen, not just the attribute (a CSS display rule can override `hidden`).
     const others = await page.$$eval('.selection[data-key]', (bs) => bs.filter((b) => b.offsetParent !== null).length);
     if (others !== 1) problems.push(`${link}: ${others} grasps' pictures shown after selecting one`);
+    // The grasp's contacts over the left image, each marker where the page data puts it.
+    const contacts = await page.evaluate(async (key) => {
+      const d = window.ECVGRASP_DATA && window.ECVGRASP_DATA.grasp_contacts;
+      const g = d && d.grasps && d.grasps[key];
+      if (!g) return null;
+      const fig = document.querySelector(`.selection[data-key="${key}"] figure.contacts-2d`);
+      const image = fig && fig.querySelector('image');
+      if (!fig || fig.offsetParent === null || !image) return { expected: g.contacts, shown: null };
+      // The drawn image's full extent on screen (also where the zoom clips it) gives the
+      // screen -> image px map: pixel c spans [c - 0.5, c + 0.5] (its centre at c).
+      const box = image.getBoundingClientRect();
+      const shown = [...fig.querySelectorAll('circle.contact')].map((c) => {
+        const r = c.getBoundingClientRect();
+        return { u: (r.left + r.width / 2 - box.left) * d.width / box.width - 0.5,
+                 v: (r.top + r.height / 2 - box.top) * d.height / box.height - 0.5 };
+      });
+      const probe = new Image();
+      probe.src = image.getAttribute('href');
+      const loaded = await probe.decode().then(() => probe.naturalWidth === d.width, () => false);
+      return { expected: g.contacts, shown, loaded };
+    }, pick);
+    if (contacts === null) {
+      problems.push(`${link}: no contact data (grasp_contacts.js) for ${pick}`);
+    } else if (contacts.shown === null) {
+      problems.push(`${link}: selecting ${pick} shows no contacts over the left image`);
+    } else {
+      if (!contacts.loaded) problems.push(`${link}: the left image under ${pick}'s contacts did not load or is not the camera's size`);
+      if (contacts.shown.length !== contacts.expected.length) {
+        problems.push(`${link}: ${pick} shows ${contacts.shown.length} contact marker(s), its data has ${contacts.expected.length}`);
+      } else if (contacts.expected.length === 0) {
+        problems.push(`${link}: ${pick} has no contacts in the left image`);
+      } else {
+        contacts.expected.forEach((c, i) => {
+          const m = contacts.shown[i];
+          if (Math.abs(m.u - c.u) > 1 || Math.abs(m.v - c.v) > 1) {
+            problems.push(`${link}: ${pick}'s contact marker ${i} is drawn at (${m.u.toFixed(1)}, ${m.v.toFixed(1)}), its data says (${c.u}, ${c.v})`);
+          }
+        });
+        contactsChecked++;
+      }
+    }
     if (animKey) {
       const fig = `${block} figure.anim`;
+      // The strip itself: loaded, every frame in it.
+      const strip = await page.$eval(`${fig} .strip-window img`, (i) => ({ ok: i.complete, w: i.naturalWidth }));
+      const frames = Number(await page.getAttribute(fig, 'data-frames'));
+      const frameWidth = Number(await page.getAttribute(fig, 'data-frame-width'));
+      if (!strip.ok || strip.w === 0) problems.push(`${link}: the animation strip of ${pick} did not load`);
+      else if (strip.w !== frames * frameWidth) problems.push(`${link}: the strip of ${pick} is ${strip.w} px wide, not ${frames} x ${frameWidth}`);
+      if (frames < 2) problems.push(`${link}: the animation of ${pick} has ${frames} frame(s)`);
       const first = await page.getAttribute(fig, 'data-frame');
       const moved = await page.waitForFunction(([q, f]) => {
         const el = document.querySelector(q);
@@ -432,6 +496,9 @@ for (const link of links) {
     }
   }
 }
+if (animationsPlayed < minAnimations) {
+  problems.push(`${animationsPlayed} animation(s) played over the report, expected at least ${minAnimations}`);
+}
 await context.close();
 fs.rmSync(userDataDir, { recursive: true, force: true });
 if (problems.length > 0) {
@@ -440,5 +507,6 @@ if (problems.length > 0) {
 }
 console.log(`ok: ${links.length} scene page(s), ${layersChecked} layer(s) shown, ` +
             `${viewsStepped} 3D view step(s), ${filtersChecked} table filter(s), ` +
-            `${animationsPlayed} animation(s) played, no console errors`);
+            `${animationsPlayed} animation(s) played, ${contactsChecked} grasp(s) with contacts in 2D, ` +
+            'no console errors');
 

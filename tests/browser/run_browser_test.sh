@@ -12,7 +12,8 @@ scenes="$(cd "$here/../../scenes" && pwd)"
 rm -rf "$scratch"; mkdir -p "$scratch"
 demo_scenes="$(ls "$scenes/demo"/*.json | wc -l)"
 index="$("$bin" demo --out "$scratch/demo" --set render.spp=1 | tail -n 1)"
-node "$here/check_report.mjs" "$index" --scenes "$demo_scenes" --shots "$scratch/shots-demo"
+node "$here/check_report.mjs" "$index" --scenes "$demo_scenes" --shots "$scratch/shots-demo" \
+  --min-animations 1
 # The surface inspector of the two touching boxes: panel numbers, fate toggles (issue 14).
 node "$here/check_inspector.mjs" "$scratch/demo/scenes/saltbox-teabox-touching/index.html" \
   "$scratch/inspector-double_touching.png"
@@ -20,7 +21,8 @@ node "$here/check_inspector.mjs" "$scratch/demo/scenes/saltbox-teabox-touching/i
 # A scene name and category with markup must show literally and inject nothing.
 mkdir -p "$scratch/evil/objects"
 cp -r "$scenes/objects/." "$scratch/evil/objects/"
-first="$(ls "$scenes/demo"/*.json | head -n 1)"
+# single_standing: a scene with animated trials (the edits below remove them).
+first="$scenes/demo/single_standing.json"
 name='<img src=x onerror=alert(1)><script>alert(1)</script><b class="injected">x</b> & "q"'
 node -e '
   const fs = require("fs");
@@ -73,7 +75,7 @@ evil_dir="$(dirname "$evil")"
 edit index-one-scene "$demo" "$pages"'
   edit(path.join(dir, "index.html"), (s) => {
     let seen = 0;
-    s = s.replace(/<tr>\s*<td><a href="scenes\/[\s\S]*?<\/tr>/g, (row) => (seen++ === 0 ? row : ""));
+    s = s.replace(/<tr>\s*<td[^>]*><a href="scenes\/[\s\S]*?<\/tr>/g, (row) => (seen++ === 0 ? row : ""));
     return s.replace(/\d+ scene\(s\)/, "1 scene(s)");
   });'
 expect_fail index-one-scene "lists 1 of $demo_scenes scenes" --scenes "$demo_scenes"
@@ -132,3 +134,26 @@ expect_fail filter-wrong-column "filtering grasp-list by column 0" --scenes 1
 edit no-grasp-pictures "$evil_dir" "$pages"'
   edit(pages[0], (s) => s.replace(/<div class="selection" data-key="grasp-0"[\s\S]*?<\/figure>\s*<\/div>/, ""));'
 expect_fail no-grasp-pictures "row grasp-0 has no pictures" --scenes 1
+
+# Both failures of an edited report, its FAIL lines in $scratch/edited/<case>.err.
+expect_also() {
+  if ! grep -Eq "^FAIL .*$2" "$scratch/edited/$1.err"; then
+    echo "checker failed on '$1' but not also for '$2':" >&2
+    cat "$scratch/edited/$1.err" >&2
+    exit 1
+  fi
+}
+# 8. A simulated trial whose animation is gone (and with it every animation of the page).
+edit no-trial-animation "$evil_dir" "$pages"'
+  edit(pages[0], (s) => s.replace(/<figure class="picture anim"[\s\S]*?<\/figure>/g, ""));'
+expect_fail no-trial-animation "has no animation" --scenes 1 --min-animations 1
+expect_also no-trial-animation "animation\(s\) played over the report, expected at least 1"
+
+# 9. An animation strip that does not load (its file gone), and contact markers drawn off their
+# projected pixels (6 px to the right of their data).
+edit strip-gone-contacts-shifted "$evil_dir" "$pages"'
+  const pics = path.join(path.dirname(pages[0]), "pictures");
+  for (const f of fs.readdirSync(pics)) if (f.endsWith("-trial.jpg")) fs.rmSync(path.join(pics, f));
+  edit(path.join(dir, "assets", "report.js"), (s) => s.replace("cx: c.u,", "cx: c.u + 6,"));'
+expect_fail strip-gone-contacts-shifted "strip of .* did not load|did not show its pictures" --scenes 1
+expect_also strip-gone-contacts-shifted "contact marker 0 is drawn at"
