@@ -42,7 +42,11 @@ struct MatchingOptions {
   double z_min = 0.3;          // m: nearest depth of the working volume (largest disparity)
   double z_max = 1.5;          // m: farthest depth (smallest disparity)
   double row_tolerance = 1.0;  // px: a right primitive's segment must cross the left row +- this
-  double min_epipolar_angle = 12.0;          // deg: primitives closer to horizontal are not matched
+  // Primitives closer to the rows than this are not matched; above it their confidence still
+  // falls towards it (DESIGN 5: "drop them or give them low confidence"). 12 deg dropped the
+  // top edges of boxes turned 15 deg (9-11 deg in the image) in demo/double_touching, leaving
+  // the tea box without a seed pair; at 6 deg the median segment depth error stays 0.18 mm.
+  double min_epipolar_angle = 6.0;           // deg
   double max_orientation_difference = 25.0;  // deg: hard gate between left and right
   double max_phase_difference = 1.2;         // rad: hard gate
   double max_colour_distance = 30.0;         // CIELAB Delta E: gate on the better-matching side

@@ -10,25 +10,23 @@ ecvgrasp_test(edges_test
     DemoStanding.TopEdgesOfTheBoxAreCoveredByContours
     # Top edges 0 and 2: facing colours Delta E 25.5 (20 allowed), coplanarity 2.4 deg.
     DemoStanding.OppositeTopEdgesAreCoplanarAndCocoloured
-    # Top edges covered by one contour: 78 / 22 / 39 / 0%.
+    # Top edges covered by one contour: 78 / 22 / 39 / 10%.
     DemoLying.TopEdgesOfTheBoxAreCoveredByContours
-    # Top edge 3 has no contour at all (edges 0 and 2: 0.5 deg, Delta E 1.0, a seed).
+    # Top edges 1 and 3: coplanarity 21.2 deg (edges 0 and 2: 0.5 deg, Delta E 1.0, a seed).
     DemoLying.OppositeTopEdgesAreCoplanarAndCocoloured
     # The can's top rim: the best contour covers 24% of its 104 visible samples.
     DemoDoubleApart.CanRimIsCoveredByOneOfItsContours
-    # Tea box top edges covered by one contour: 79 / 7 / 35 / 44%.
+    # Tea box top edges covered by one contour: 90 / 7 / 39 / 44%.
     DemoDoubleApart.TeaBoxTopEdgesAreCoveredByItsOwnContours
-    # Tea box opposite top edges: facing colours Delta E 67.3 and 69.6 (coplanarity 3.1, 0.9 deg).
+    # Tea box top edges 1 and 3: facing colours Delta E 68.9 (edges 0 and 2: 1.1 deg, Delta E 1.0).
     DemoDoubleApart.TeaBoxOppositeTopEdgesAreCoplanarAndCocoloured
-    # 92 contours: 3 on the saltbox, 1 on the tea box. Saltbox top edges: 0 / 42 / 0 / 0%.
+    # 106 contours: 6 on the saltbox, 12 on the tea box. Saltbox top edges: 56 / 42 / 0 / 0%.
     DemoDoubleTouching.SaltboxTopEdgesAreCoveredByItsOwnContours
-    # Tea box top edges (3 visible): 0 / 0 / 0%.
+    # Tea box top edges (3 visible): 53 / 2 / 45%.
     DemoDoubleTouching.TeaBoxTopEdgesAreCoveredByItsOwnContours
-    # No two distinct covering contours for either pair of opposite top edges.
+    # Saltbox: top edges 2 and 3 have no contour; tea box edges 0 and 2: Delta E 66.6.
     DemoDoubleTouching.SaltboxOppositeTopEdgesAreCoplanarAndCocoloured
-    DemoDoubleTouching.TeaBoxOppositeTopEdgesAreCoplanarAndCocoloured
-    # 1 seed pair of 1,385 (on the saltbox); the tea box has none.
-    DemoDoubleTouching.EveryBoxHasASeedPairOfItsOwnContours)
+    DemoDoubleTouching.TeaBoxOppositeTopEdgesAreCoplanarAndCocoloured)
 # Link records of the edge branch (issue 14 item 6), apart from edges_test.
 ecvgrasp_test(edge_links_test SOURCES edge_link_decisions_test.cpp
   DEPS ecv_edges ecv_render_embree ecv_scene)

@@ -115,6 +115,27 @@ void ExpectTopEdgesCovered(const DemoRun& d, int object) {
   EXPECT_GE(visible, 3) << "the camera looks down on " << d.scene.objects[object].name;
 }
 
+// Issue 13: in the two-object scenes each box gets top-edge contours of its own, not only the
+// table's: at least two of its visible top edges are each covered along a third or more by one
+// contour that lies on the box. (The full requirement, 70% of every visible top edge, is
+// ExpectTopEdgesCovered.)
+constexpr double kMinOwnCover = 1.0 / 3.0;
+void ExpectOwnTopEdgeContours(const DemoRun& d, int object) {
+  ASSERT_TRUE(IsBox(d, object));
+  const auto cover = TopEdgeCover(d, object);
+  int own = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (cover[k].first < 0) continue;
+    const bool on_box = d.contour_object[cover[k].first] == object;
+    std::printf("%s top edge %d: contour %d (%s) covers %.0f%%\n",
+                d.scene.objects[object].name.c_str(), k, cover[k].first,
+                on_box ? "on the box" : "not on the box", cover[k].second * 100);
+    own += on_box && cover[k].second >= kMinOwnCover;
+  }
+  EXPECT_GE(own, 2) << d.scene.objects[object].name << ": " << own
+                    << " top edges covered along a third by one of its own contours";
+}
+
 // Both pairs of opposite top edges (where both edges are visible): their covering contours are
 // coplanar within RelationOptions::max_coplanarity_angle, their facing sides co-coloured within
 // max_colour_distance, and the pair is among the contour pairs as a grasp seed (not on_table).
@@ -264,6 +285,7 @@ TEST_F(DemoDoubleApart, ObjectAndTableContoursAreNotPairedAsGraspSeeds) {
   ExpectObjectAndTableNotPairedAsSeeds(*run_);
 }
 TEST_F(DemoDoubleApart, EveryBoxHasASeedPairOfItsOwnContours) { ExpectObjectPairsAreSeeds(*run_); }
+TEST_F(DemoDoubleApart, TeaBoxHasTopEdgeContoursOfItsOwn) { ExpectOwnTopEdgeContours(*run_, 1); }
 
 TEST_F(DemoDoubleTouching, SegmentDepthMedianErrorAtMost2mm) { ExpectDepthMedianAtMost2mm(*run_); }
 TEST_F(DemoDoubleTouching, SaltboxTopEdgesAreCoveredByItsOwnContours) {
@@ -283,6 +305,10 @@ TEST_F(DemoDoubleTouching, ObjectAndTableContoursAreNotPairedAsGraspSeeds) {
 }
 TEST_F(DemoDoubleTouching, EveryBoxHasASeedPairOfItsOwnContours) {
   ExpectObjectPairsAreSeeds(*run_);
+}
+TEST_F(DemoDoubleTouching, EveryBoxHasTopEdgeContoursOfItsOwn) {
+  ExpectOwnTopEdgeContours(*run_, 0);
+  ExpectOwnTopEdgeContours(*run_, 1);
 }
 
 }  // namespace

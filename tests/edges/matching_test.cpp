@@ -76,14 +76,19 @@ TEST_P(SlantedEdge, DisparityWithinATenthOfAPixel) {
 INSTANTIATE_TEST_SUITE_P(Angles, SlantedEdge, ::testing::Values(30.0, 60.0, 90.0, 125.0, 150.0));
 
 TEST(Matching, NearEpipolarEdgesAreNotMatched) {
-  const double o = 6 * kPi / 180;  // below min_epipolar_angle (12 deg)
+  const MatchingOptions options;
+  const double o = 0.5 * options.min_epipolar_angle * kPi / 180;  // half the gate
   const Eigen::Vector2d c(150.2, 127.7);
   PrimitiveOptions po;
   po.reference_width = kSize;
   const auto left = ExtractPrimitives(StepImage(c, o), po);
   const auto right = ExtractPrimitives(StepImage(c - Eigen::Vector2d(50.3, 0), o), po);
   ASSERT_GE(left.size(), 20u);
-  EXPECT_TRUE(MatchPrimitives(left, right, SmallRig(), MatchingOptions{}).empty());
+  EXPECT_TRUE(MatchPrimitives(left, right, SmallRig(), options).empty());
+  // The same edge above the gate is matched: the gate, not the edge, decides.
+  MatchingOptions lower = options;
+  lower.min_epipolar_angle = 0.25 * options.min_epipolar_angle;
+  EXPECT_FALSE(MatchPrimitives(left, right, SmallRig(), lower).empty());
 }
 
 TEST(Matching, DisparityOutsideTheWorkingVolumeIsNotMatched) {
