@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `ecvgrasp bench` and `merge` end to end on a three-scene suite at half resolution (never
-// the full suite): every scene finished with its results, shards merged equal one run byte for
-// byte, a run killed with SIGKILL mid-trials and resumed equals an uninterrupted one, a scene's
-// stored outputs stay under 3 MB, bad arguments are exit 2.
+// the full suite): every scene finished with its results, shards merged (also when GNU parallel
+// runs them at once) equal one run byte for byte, a run killed with SIGKILL mid-trials and
+// resumed equals an uninterrupted one, a scene's stored outputs stay under 3 MB, bad arguments
+// are exit 2.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -129,6 +130,21 @@ TEST_F(BenchCli, ShardsMergedEqualOneRunByteForByte) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("saltbox-standing-0"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(Run("m2")));
+}
+
+// The README's GNU parallel line, run for real: two shards at once under `parallel`, merged,
+// equal the single run byte for byte (scripts/install-deps.sh installs GNU parallel).
+TEST_F(BenchCli, ShardsRunUnderGnuParallelAndMergedEqualOneRun) {
+  const std::string command = "parallel --will-cite --halt now,fail=1 -j 2 " +
+                              Quote(testing::EcvgraspBinary()) + " bench " + Quote(Suite()) +
+                              " --shard {}/2 --jobs 1 --out " + Quote(*root_ / "runs" / "par.{}") +
+                              " ::: 1 2 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_EQ(status, 0) << command;
+  const auto m = RunEcvgrasp("merge " + Quote(Run("par.1")) + " " + Quote(Run("par.2")) +
+                             " --out " + Quote(Run("par")));
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  ExpectSameResults(Run("single"), Run("par"));
 }
 
 TEST_F(BenchCli, KilledMidTrialsAndResumedEqualsUninterrupted) {
