@@ -125,7 +125,11 @@ RawSize TiffSize(const std::string& b) {
       value = u16(at + 8);  // SHORT
     else if (type == 4)
       value = u32(at + 8);  // LONG
-    (tag == 256 ? width : height) = value;
+    int64_t& side = tag == 256 ? width : height;
+    // A second ImageWidth or ImageLength: libtiff decodes by the first while a size check by
+    // the last passes (the fuzzer's 211-byte file: 13648 x 32 here, 13648 x 65283 decoded).
+    if (side != -1) return {"TIFF", std::nullopt};
+    side = value < 0 ? -2 : value;
   }
   if (width < 0 || height < 0) return {"TIFF", std::nullopt};
   return {"TIFF", std::pair<int64_t, int64_t>(width, height)};

@@ -169,6 +169,35 @@ TEST(ImageFiles, FloatTiffWithHugeOrTiledLayoutIsRefused) {
             std::string::npos);
 }
 
+// Regression (libFuzzer, image target): a 211-byte TIFF with two ImageLength tags. The size
+// check read the last (13648 x 32 px) while the decoder took the first (13648 x 65283), asking
+// for over 2 GB (20 s and 436 MB in the sanitizer build's fuzz_image). Now a damaged header,
+// refused before decoding, by every reader of an image file.
+TEST(ImageFiles, TiffWithTwoSizeTagsIsADamagedHeaderRefusedCheaply) {
+  const fs::path file =
+      testing::SourceDir() / "tests/data/malformed/images/tiff_duplicate_size_tags.tif";
+  ASSERT_TRUE(fs::exists(file));
+  std::string e;
+  for (const int flags : {cv::IMREAD_UNCHANGED, cv::IMREAD_COLOR, cv::IMREAD_GRAYSCALE}) {
+    const testing::WorkCost cost = testing::MeasureWork(
+        [&] { e = ErrorOf([&] { ReadImageFile(file, flags, "scene.json", "file"); }); });
+    std::printf("two size tags, imread flags %d: %.1f MB peak, %.3f s CPU\n", flags, cost.peak_mb,
+                cost.cpu_seconds);
+    EXPECT_NE(e.find("scene.json: file: image '" + file.string() + "' has a damaged TIFF header"),
+              std::string::npos)
+        << e;
+    EXPECT_LT(cost.peak_mb, 16);
+    EXPECT_LT(cost.cpu_seconds, 1);
+  }
+  const testing::WorkCost float_cost =
+      testing::MeasureWork([&] { e = ErrorOf([&] { ReadFloatTiff(file); }); });
+  std::printf("as float TIFF: %.1f MB peak, %.3f s CPU: %s\n", float_cost.peak_mb,
+              float_cost.cpu_seconds, e.c_str());
+  EXPECT_FALSE(e.empty());
+  EXPECT_LT(float_cost.peak_mb, 16);
+  EXPECT_LT(float_cost.cpu_seconds, 1);
+}
+
 TEST(ReadFile, SizeLimitAndSpecialFiles) {
   const fs::path dir = testing::ScratchDir();
   Write(dir / "a.txt", std::string(1000, 'x'));

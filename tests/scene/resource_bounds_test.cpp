@@ -15,6 +15,7 @@
 #include "core/common/errors.h"
 #include "core/scene/mesh_loader.h"
 #include "core/scene/scene_loader.h"
+#include "core/scene/textures.h"
 #include "tests/testing/peak_memory.h"
 #include "tests/testing/test_paths.h"
 
@@ -231,6 +232,29 @@ TEST(MeshBounds, MaterialLibraryThatIsAFifoOrDeviceDoesNotHang) {
     // Loads (the library looks absent) instead of blocking on the FIFO or reading forever.
     EXPECT_EQ(LoadMeshFile(dir / "m.obj").at(0).mesh.triangles.size(), 12u);
   }
+}
+
+// Regression (libFuzzer, image target): a 211-byte TIFF whose two ImageLength tags disagree
+// passed the size check (by the last, 13648 x 32 px) and went to the decoder, which reads the
+// first (13648 x 65283): 20 s and 436 MB in the sanitizer build (fuzz_image on the input).
+// Now a damaged header, refused before anything is decoded.
+TEST(Bounds, TextureTiffWithTwoSizeTagsIsRefusedBeforeDecoding) {
+  const fs::path file =
+      testing::SourceDir() / "tests/data/malformed/images/tiff_duplicate_size_tags.tif";
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 211u);
+  std::string e;
+  const testing::WorkCost cost = testing::MeasureWork([&] {
+    e = ErrorOf([&] { DecodeTextureImage(bytes, "model.json", "texture.file", "t.tif"); });
+  });
+  std::printf("texture TIFF with two size tags: %.1f MB peak, %.3f s CPU\n", cost.peak_mb,
+              cost.cpu_seconds);
+  EXPECT_NE(e.find("model.json: texture.file: image 't.tif' has a damaged TIFF header"),
+            std::string::npos)
+      << e;
+  EXPECT_LT(cost.peak_mb, 16);
+  EXPECT_LT(cost.cpu_seconds, 1);
 }
 
 }  // namespace
