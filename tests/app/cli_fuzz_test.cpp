@@ -28,13 +28,7 @@ namespace ecvgrasp {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::Slurp;
 
 // The base scenes: the demo scenes and every 16th benchmark scene, shrunk to 48 px wide (the
 // intrinsics scaled alike) so one render takes a fraction of a second.

@@ -18,18 +18,11 @@
 namespace ecvgrasp {
 namespace {
 namespace fs = std::filesystem;
+using testing::Quote;
 using testing::RunEcvgrasp;
+using testing::Slurp;
 
 constexpr const char* kPackagedPly = "/usr/share/assimp/models/PLY/cube.ply";
-
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int Count(const std::string& text, const std::string& what) {
   int n = 0;

@@ -22,16 +22,9 @@
 namespace ecvgrasp {
 namespace {
 namespace fs = std::filesystem;
+using testing::Quote;
 using testing::RunEcvgrasp;
-
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::Slurp;
 
 const char* const kSmallViews =
     " --set render.spp=1 --set views.width=320 --set views.ring_views=3";

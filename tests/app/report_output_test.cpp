@@ -20,16 +20,9 @@ extern char** environ;
 namespace ecvgrasp {
 namespace {
 namespace fs = std::filesystem;
+using testing::Quote;
 using testing::RunEcvgrasp;
-
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::Slurp;
 
 const fs::path Scene() { return testing::ScenesDir() / "demo" / "single_standing.json"; }
 const char* const kQuick = " --set render.spp=1 --set views.width=160 --set views.ring_views=2";

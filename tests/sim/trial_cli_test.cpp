@@ -18,16 +18,9 @@
 namespace ecvgrasp {
 namespace {
 namespace fs = std::filesystem;
+using testing::Quote;
 using testing::RunEcvgrasp;
-
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::Slurp;
 
 fs::path Data(const std::string& name) { return testing::SourceDir() / "tests/data/sim" / name; }
 

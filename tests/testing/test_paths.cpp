@@ -49,4 +49,13 @@ CommandResult RunEcvgrasp(const std::string& args) {
   return r;
 }
 
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 }  // namespace ecvgrasp::testing

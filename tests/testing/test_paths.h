@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Paths tests rely on: the source tree (scene library, test data) and a scratch folder.
+// Paths tests rely on: the source tree (scene library, test data) and a scratch folder; running
+// the built binary and reading what it wrote.
 #pragma once
 
 #include <filesystem>
@@ -21,5 +22,10 @@ struct CommandResult {
 };
 // Runs `ecvgrasp <args>` (args are shell-quoted by the caller) and captures its output.
 CommandResult RunEcvgrasp(const std::string& args);
+
+// `p` in single quotes for a shell command line (test paths hold no single quote).
+std::string Quote(const std::filesystem::path& p);
+// A file's bytes; "" when it cannot be read.
+std::string Slurp(const std::filesystem::path& p);
 
 }  // namespace ecvgrasp::testing
