@@ -20,3 +20,9 @@ ecvgrasp_bench(texture_bench DEPS ecv_texture)  # texture branch vs StereoSGBM, 
 ecvgrasp_bench(grasp_bench DEPS ecv_grasp)    # grasp generation per demo scene
 ecvgrasp_bench(sim_bench DEPS ecv_sim)          # grasp trials per second, 1 and 2 jobs
 ecvgrasp_bench(inspection_bench DEPS ecv_render_osmesa)  # one OSMesa 3D view
+
+# The reference process of analyze_vs_sgbm.sh (issue 11): OpenCV StereoSGBM with analyze's
+# matcher and disparity range, reprojection, a binary PLY. A plain program, not a Google Benchmark.
+add_executable(sgbm_to_ply sgbm_to_ply.cpp)
+target_compile_options(sgbm_to_ply PRIVATE ${ECVGRASP_WARNINGS})
+target_link_libraries(sgbm_to_ply PRIVATE ecv_stereo)
