@@ -310,6 +310,7 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
     page.options = PipelineOptionsToJson(options);
     page.option_catalogue = OptionCatalogue(options);
     page.gl_renderer = result.gl_renderer;
+    page.page_options = options.page;
     if (!others.empty()) {
       const SurfaceCounts mine = CountSurfaces(page.hierarchy, frame.gt.ids, item.name);
       std::vector<std::string> names;
@@ -326,8 +327,11 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
       page.compare_image = others[i].surfaces_image;
     }
     if (!result.content_3d.children.empty()) {
+      const auto t_gltf = std::chrono::steady_clock::now();
       page.gltf_file = "scene.glb";
       WriteGltf(dir / page.gltf_file, result.content_3d);
+      page.summary.push_back(
+          {"report: writing scene.glb (ms)", fmt::format("{:.0f}", 1000 * SecondsSince(t_gltf))});
     }
     WriteScenePage(dir, page);
 

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <map>
 
 #include "core/common/options.h"
@@ -87,6 +88,12 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
   std::vector<Layer3D> layers_3d;
   std::vector<RowPictures3D> pictures_3d;
   std::vector<std::pair<std::string, std::string>> timing_rows;
+  // The report's own work besides the stages (drawing layers, building JSON records), ms.
+  double layers_ms = 0, records_ms = 0;
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
   for (const PipelineStage& stage : PipelineStages()) {
     if (stage.run) {
       std::vector<std::pair<std::string, double>> timings_ms;
@@ -96,6 +103,7 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
             {fmt::format("{}: {} (ms)", stage.name, step), fmt::format("{:.0f}", ms)});
       }
     }
+    auto t0 = Clock::now();
     if (stage.to_json) stage.to_json(state, result.hierarchy);
     if (stage.counts) {
       for (const StageCount& c : stage.counts(state)) {
@@ -104,9 +112,13 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
         if (!c.headline.empty()) result.headline_counts.push_back({c.headline, c.value, "", c.of});
       }
     }
+    records_ms += ms_since(t0);
+    t0 = Clock::now();
     if (draw_layers && stage.layers) {
       for (ReportLayer& l : stage.layers(state)) result.layers.push_back(std::move(l));
     }
+    layers_ms += ms_since(t0);
+    t0 = Clock::now();
     if (stage.files) {
       for (auto& f : stage.files(state)) result.files.push_back(std::move(f));
     }
@@ -119,6 +131,7 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     if (draw_layers && stage.page_data) {
       for (auto& d : stage.page_data(state)) result.page_data.push_back(std::move(d));
     }
+    records_ms += ms_since(t0);
     if (draw_layers && stage.layers_3d) {
       for (Layer3D& l : stage.layers_3d(options, state)) layers_3d.push_back(std::move(l));
     }
@@ -126,6 +139,10 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
       for (RowPictures3D& p : stage.pictures_3d(options, state))
         pictures_3d.push_back(std::move(p));
     }
+  }
+  timing_rows.push_back({"report: JSON records (ms)", fmt::format("{:.0f}", records_ms)});
+  if (draw_layers) {
+    timing_rows.push_back({"report: 2D layers (ms)", fmt::format("{:.0f}", layers_ms)});
   }
   std::optional<InspectionRenderer> renderer;
   if (draw_layers && (!layers_3d.empty() || !pictures_3d.empty()))

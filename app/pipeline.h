@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/report_table.h"
+#include "app/report_writer.h"
 #include "core/edges/edge_branch.h"
 #include "core/grasp/ega.h"
 #include "core/io/stereo_frame.h"
@@ -43,6 +44,7 @@ struct PipelineOptions {
   SceneTrialOptions trials;         // which of a scene's grasps report simulates
   InspectionViewOptions views;      // the 3D views of the report
   InspectionRenderOptions inspect;  // the OSMesa renderer of those views
+  PageOptions page;                 // how the scene page's pictures are written
   // Every `--set` stage, in the order the report's Configuration section lists them.
   template <class V>
   void VisitStages(V&& v) {
@@ -54,6 +56,7 @@ struct PipelineOptions {
     v("trials", trials);
     v("views", views);
     v("inspect", inspect);
+    v("page", page);
   }
   void Check() const { CheckStages(*this); }
 };

@@ -2,8 +2,12 @@
 #include "app/report_writer.h"
 
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
+#include <functional>
 #include <mustache.hpp>
 #include <set>
 
@@ -65,21 +69,52 @@ std::string RenderTemplate(const std::string& name, const nlohmann::json& data) 
   return tmpl.render(ToMustache(data));
 }
 
+void PageOptions::Check() const {
+  if (jpeg_quality < 50 || jpeg_quality > 100) {
+    throw InputError("--set", "page.jpeg_quality",
+                     fmt::format("must be in [50, 100], got {}", jpeg_quality));
+  }
+}
+
 void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
-  WriteStereoFrame(dir, *in.frame);
+  const PageOptions& po = in.page_options;
+  po.Check();
+  // Every file is a task: distinct paths, read-only inputs, so they run on every core once the
+  // page's data is assembled (encoding dominates, PNG above all), each giving the same bytes.
+  std::vector<std::function<void()>> writes;
+  // Queues `image` as <stem>.png or .jpg and returns the file name.
+  auto picture = [&](const std::string& stem, const cv::Mat& image, bool lossless) {
+    const bool png = lossless || po.lossless || image.channels() == 4;  // JPEG has no alpha
+    const std::string file = stem + (png ? ".png" : ".jpg");
+    writes.push_back([&dir, file, &image, png, quality = po.jpeg_quality] {
+      if (png) {
+        WritePng(dir / file, image);
+      } else {
+        WriteJpeg(dir / file, image, quality);
+      }
+    });
+    return file;
+  };
+  writes.push_back([&] { WriteStereoFrame(dir, *in.frame); });
+  // The page shows the pair from its own copies (JPEG unless page.lossless); left.png and
+  // right.png stay the lossless originals that `analyze`, `report` and --compare read back.
+  const std::string left_file = po.lossless ? "left.png" : picture("left", in.frame->left, false);
+  const std::string right_file =
+      po.lossless ? "right.png" : picture("right", in.frame->right, false);
   fs::create_directories(dir / "layers");
 
   // Group layers by branch, keeping first-seen branch order.
   nlohmann::json branches = nlohmann::json::array();
   for (const ReportLayer& layer : in.layers) {
-    std::string file = layer.existing_file;
+    std::string file = layer.existing_file == "left.png"    ? left_file
+                       : layer.existing_file == "right.png" ? right_file
+                                                            : layer.existing_file;
     nlohmann::json views = nlohmann::json::array();
     if (!layer.views.empty()) {
       fs::create_directories(dir / "layers" / layer.id);
       for (size_t i = 0; i < layer.views.size(); ++i) {
         const ReportView& v = layer.views[i];
-        const std::string view_file = "layers/" + layer.id + "/" + v.id + ".png";
-        WritePng(dir / view_file, v.image);
+        const std::string view_file = picture("layers/" + layer.id + "/" + v.id, v.image, false);
         views.push_back({{"file", view_file},
                          {"title", v.title},
                          {"index", static_cast<long long>(i)},
@@ -87,8 +122,7 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
       }
       file = views[0]["file"];
     } else if (file.empty()) {
-      file = "layers/" + layer.id + ".png";
-      WritePng(dir / file, layer.image);
+      file = picture("layers/" + layer.id, layer.image, layer.lossless);
     }
     nlohmann::json counts = nlohmann::json::array();
     for (size_t i = 0; i < layer.counts.size(); ++i) {
@@ -114,9 +148,6 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
     }
     (*it)["layers"].push_back(l);
   }
-  nlohmann::json summary = nlohmann::json::array();
-  for (const auto& [name, value] : in.summary)
-    summary.push_back({{"name", name}, {"value", value}});
   nlohmann::json objects = nlohmann::json::array();
   for (size_t i = 0; i < in.objects.size(); ++i) {
     objects.push_back({{"index", static_cast<long long>(i)},
@@ -170,7 +201,7 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
   if (!in.pictures.empty()) fs::create_directories(dir / "pictures");
   for (const ReportPictures& p : in.pictures) {
     const std::string file = "pictures/" + p.id + ".jpg";
-    WriteJpeg(dir / file, p.strip, 80);
+    writes.push_back([&dir, file, &p] { WriteJpeg(dir / file, p.strip, 80); });
     std::string labels;
     for (size_t i = 0; i < p.frame_labels.size(); ++i) labels += (i ? "|" : "") + p.frame_labels[i];
     const nlohmann::json picture = {{"id", p.id},
@@ -194,27 +225,45 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
     (*it)["pictures"].push_back(picture);
   }
   nlohmann::json files = nlohmann::json::array();
-  for (const auto& [name, content] : in.files) {
-    WriteJsonFile(dir / name, content);
-    files.push_back(name);
+  for (const auto& file : in.files) {
+    writes.push_back([&dir, &file] { WriteJsonFile(dir / file.first, file.second); });
+    files.push_back(file.first);
   }
-  WriteRawFiles(dir, in.raw_files);
-  for (const auto& [name, bytes] : in.raw_files) {
-    if (name.find('/') == std::string::npos) files.push_back(name);
+  for (const auto& file : in.raw_files) {
+    writes.push_back([&dir, &file] { WriteRawFiles(dir, {file}); });
+    if (file.first.find('/') == std::string::npos) files.push_back(file.first);
   }
   nlohmann::json scripts = nlohmann::json::array();
-  for (const auto& [name, content] : in.page_data) {
+  for (const auto& data : in.page_data) {
     // JSON is a JavaScript expression; the name is a stage's constant ([a-z0-9_]).
-    WriteTextFile(dir / (name + ".js"),
-                  "window.ECVGRASP_DATA = window.ECVGRASP_DATA || {};\nwindow.ECVGRASP_DATA[\"" +
-                      name + "\"] = " + content.dump() + ";\n");
-    scripts.push_back(name + ".js");
+    writes.push_back([&dir, &data] {
+      WriteTextFile(dir / (data.first + ".js"),
+                    "window.ECVGRASP_DATA = window.ECVGRASP_DATA || {};\nwindow.ECVGRASP_DATA[\"" +
+                        data.first + "\"] = " + data.second.dump() + ";\n");
+    });
+    scripts.push_back(data.first + ".js");
   }
   const StereoRig& rig = in.frame->rig;
   if (!in.compare.is_null()) {
     fs::create_directories(dir / "compare");
-    WritePng(dir / "compare" / "texture-surfaces.png", in.compare_image);
+    writes.push_back([&] { WritePng(dir / "compare" / "texture-surfaces.png", in.compare_image); });
   }
+  writes.push_back([&] { WriteJsonFile(dir / "hierarchy.json", in.hierarchy); });
+  writes.push_back([&] { WriteJsonFile(dir / "options.json", in.options); });
+  const auto t_write = std::chrono::steady_clock::now();
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, writes.size(), 1),
+      [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) writes[i]();
+      },
+      tbb::simple_partitioner());
+  const double write_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_write).count();
+  nlohmann::json summary = nlohmann::json::array();
+  for (const auto& [name, value] : in.summary)
+    summary.push_back({{"name", name}, {"value", value}});
+  summary.push_back({{"name", fmt::format("report: writing {} files (ms)", writes.size())},
+                     {"value", fmt::format("{:.0f}", write_ms)}});
   nlohmann::json data = {
       {"name", in.name},
       {"category", in.category.empty() ? "uncategorised" : in.category},
@@ -236,12 +285,12 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
       {"has_warnings", !in.warnings.empty()},
       {"scripts", scripts},
       {"version", kVersion},
+      {"left_file", left_file},
+      {"right_file", right_file},
       {"gltf", in.gltf_file},
       {"gl_renderer", in.gl_renderer},
   };
   if (!in.compare.is_null()) data["compare"] = in.compare;
-  WriteJsonFile(dir / "hierarchy.json", in.hierarchy);
-  WriteJsonFile(dir / "options.json", in.options);
   WriteTextFile(dir / "index.html", RenderTemplate("scene.mustache", data));
 }
 

@@ -16,6 +16,26 @@
 
 namespace ecvgrasp {
 
+// How the scene page's pictures are written (`--set page.<name>=...`).
+struct PageOptions {
+  // JPEG quality of the 2D layers drawn over the image, every 3D view and the stereo pair's
+  // page copies (left.jpg, right.jpg). 90 was chosen by looking at 3x crops: thin coloured lines
+  // and texlet outlines show no ringing; at 80 chroma smears on red lines.
+  int jpeg_quality = 90;
+  // Every layer, 3D view and the stereo pair shown from PNG (lossless; the page is ~2x heavier
+  // and slower to write).
+  bool lossless = false;
+
+  template <class V>
+  void Visit(V&& v) {
+    v("jpeg_quality", jpeg_quality,
+      "quality: JPEG quality of the page's 2D layers, 3D views and stereo pair; in [50, 100]");
+    v("lossless", lossless,
+      "show every layer, 3D view and the stereo pair from PNG instead of JPEG (heavier page)");
+  }
+  void Check() const;  // throws InputError("--set", "page.<field>", ...)
+};
+
 struct ReportObjectRow {
   std::string name;
   std::string model;  // model file as named in the scene
@@ -47,11 +67,14 @@ struct ScenePageInput {
   // run's surfaces layer, written as compare/texture-surfaces.png; null/empty when none.
   nlohmann::json compare;
   cv::Mat compare_image;
+  PageOptions page_options;
 };
 
-// Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, layers/*.png (a 3D layer's
-// views as layers/<layer>/<view>.png), hierarchy.json, options.json and the stages' files
-// (grasps.json, trials.json, trials.csv, frames/). `dir` must exist.
+// Writes <dir>/index.html with left.png, right.png, calib.yml, gt/, the page's copies of the
+// pair (left.jpg, right.jpg), layers/<layer>.jpg or .png (a 3D layer's views as
+// layers/<layer>/<view>.jpg), hierarchy.json, options.json and the stages' files (grasps.json,
+// trials.json, trials.csv, frames/). The files are encoded and written in parallel; each is the
+// same bytes whatever the thread count. `dir` must exist.
 void WriteScenePage(const std::filesystem::path& dir, const ScenePageInput& in);
 // Writes each (relative path, bytes) under `dir`, creating sub-folders.
 void WriteRawFiles(const std::filesystem::path& dir,

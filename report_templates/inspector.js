@@ -3,6 +3,13 @@
 // layer, a toggle per fate, and on a click the panel of the surface under the pointer. Its data
 // is texture_inspector.js beside the page (window.ECVGRASP_DATA); every text goes in through
 // textContent, so nothing in the data can become markup.
+
+// The picture the page shows for a 2D layer (its format follows page.* options: PNG or JPEG).
+function ecvLayerFile(id) {
+  var img = document.querySelector('#layer-' + id + ' img');
+  return img ? img.getAttribute('src') : 'layers/' + id + '.png';
+}
+
 (function () {
   'use strict';
   var data = window.ECVGRASP_DATA && window.ECVGRASP_DATA.texture_inspector;
@@ -36,7 +43,7 @@
   var links = { texlet: rows('texlet_links'), surfling: rows('surfling_links') };
 
   var view = document.getElementById('inspector-view');
-  var img = el('img', null, { src: 'layers/texture-surfaces.png', alt: 'surfaces layer' });
+  var img = el('img', null, { src: ecvLayerFile('texture-surfaces'), alt: 'surfaces layer' });
   view.appendChild(img);
   var svg = sv('svg', { viewBox: '0 0 ' + W + ' ' + H, preserveAspectRatio: 'none', id: 'inspector-svg' });
   view.appendChild(svg);
@@ -380,7 +387,7 @@
                          { 'class': 'hint' }));
   var box = el('div', null, { 'class': 'inspector' });
   var view = el('div', null, { 'class': 'inspector-view' });
-  view.appendChild(el('img', null, { src: 'layers/edges-contours.png', alt: 'contours layer' }));
+  view.appendChild(el('img', null, { src: ecvLayerFile('edges-contours'), alt: 'contours layer' }));
   var svg = sv('svg', { viewBox: '0 0 ' + W + ' ' + H, preserveAspectRatio: 'none', id: 'edge-svg' });
   view.appendChild(svg);
   var side = el('div', null, { 'class': 'inspector-side' });

@@ -218,7 +218,7 @@
     var box = zoom(g, W, H);
     svg.setAttribute('viewBox', box.join(' '));
     var image = svgEl('image', { x: -0.5, y: -0.5, width: W, height: H, preserveAspectRatio: 'none' });
-    image.setAttribute('href', contactData.image);
+    image.setAttribute('href', document.getElementById('img-left').getAttribute('src'));
     svg.appendChild(image);
     var r = box[2] / 60;  // marker size relative to the zoomed view
     var defs = svgEl('defs', {});

@@ -131,10 +131,7 @@ nlohmann::json GraspContactsData(const StereoFrame& frame, const GraspSet& set) 
                                              {"reachable", g.reachable},
                                              {"contacts", contacts}};
   }
-  return {{"image", "left.png"},
-          {"width", rig.camera.width},
-          {"height", rig.camera.height},
-          {"grasps", grasps}};
+  return {{"width", rig.camera.width}, {"height", rig.camera.height}, {"grasps", grasps}};
 }
 
 }  // namespace

@@ -324,7 +324,8 @@ void WriteEncoded(const std::filesystem::path& file, const char* ext, const char
 }  // namespace
 
 void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
-  WriteEncoded(file, ".png", "PNG", image, {cv::IMWRITE_PNG_COMPRESSION, 6});
+  // Level 3: 2.5x faster than zlib's default 6 on the report's pictures, 2-4% larger.
+  WriteEncoded(file, ".png", "PNG", image, {cv::IMWRITE_PNG_COMPRESSION, 3});
 }
 
 void WriteJpeg(const std::filesystem::path& file, const cv::Mat& image, int quality) {

@@ -68,6 +68,8 @@ std::vector<ReportLayer> DrawGroundTruthLayers(const StereoFrame& frame) {
                     "blue = z (forward), each mapped from [-1, 1] to [0, 255].",
                     normals_vis,
                     {}});
+  // Flat false colours: exact and smaller as PNG.
+  for (ReportLayer& l : layers) l.lossless = true;
   return layers;
 }
 

@@ -67,6 +67,7 @@ ReportLayer DisparityLayer(const StereoFrame& frame, const TextureBranchResult& 
   }
   ReportLayer layer;
   layer.id = "texture-disparity";
+  layer.lossless = true;  // a flat colour map: exact and smaller as PNG
   layer.title = "Dense disparity (SGBM)";
   layer.branch = "texture";
   const long total = static_cast<long>(d.total());
@@ -185,6 +186,7 @@ ReportLayer SurfaceLayer(const StereoFrame& frame, const TextureBranchResult& r)
   }
   ReportLayer layer;
   layer.id = "texture-surfaces";
+  layer.lossless = true;  // report --compare redraws it and must match it pixel for pixel
   layer.title = "Surfaces";
   layer.branch = "texture";
   layer.caption =

@@ -258,6 +258,14 @@ const char* const kBranchLayers[] = {
     "texture-surfaces",      "texture-boundaries"};
 const char* const kGroundTruthLayers[] = {"gt-depth", "gt-ids", "gt-normals"};
 
+// A 2D layer's picture as the page shows it by default: PNG for flat false colours and the
+// surfaces layer (--compare matches it pixel for pixel), JPEG for drawings over the image.
+std::string LayerFile(const std::string& layer) {
+  const bool png =
+      layer == "texture-disparity" || layer == "texture-surfaces" || layer.rfind("gt-", 0) == 0;
+  return "layers/" + layer + (png ? ".png" : ".jpg");
+}
+
 TEST(Cli, ReportOfARealPairHasEveryBranchLayerAndNoGroundTruth) {
   const fs::path dir = testing::ScratchDir();
   const auto r = RunEcvgrasp("render " + Quote(FirstDemoScene()) + " --out " +
@@ -272,13 +280,13 @@ TEST(Cli, ReportOfARealPairHasEveryBranchLayerAndNoGroundTruth) {
   ASSERT_TRUE(fs::exists(page_dir / "index.html"));
   const std::string page = Slurp(page_dir / "index.html");
   for (const char* layer : kBranchLayers) {
-    const std::string file = std::string("layers/") + layer + ".png";
+    const std::string file = LayerFile(layer);
     EXPECT_TRUE(fs::exists(page_dir / file)) << layer;
     EXPECT_NE(page.find("data-layer=\"" + std::string(layer) + "\""), std::string::npos) << layer;
     EXPECT_NE(page.find("src=\"" + file + "\""), std::string::npos) << layer;
   }
   for (const char* layer : kGroundTruthLayers) {
-    EXPECT_FALSE(fs::exists(page_dir / "layers" / (std::string(layer) + ".png"))) << layer;
+    EXPECT_FALSE(fs::exists(page_dir / LayerFile(layer))) << layer;
     EXPECT_EQ(page.find("data-layer=\"" + std::string(layer) + "\""), std::string::npos) << layer;
   }
   EXPECT_FALSE(fs::exists(page_dir / "gt")) << "a real pair has no ground truth to write";
@@ -296,10 +304,10 @@ TEST(Cli, ReportOfASceneHasEveryBranchAndGroundTruthLayer) {
   for (const auto& e : fs::directory_iterator(dir / "report" / "scenes")) {
     ++pages;
     for (const char* layer : kBranchLayers) {
-      EXPECT_TRUE(fs::exists(e.path() / "layers" / (std::string(layer) + ".png"))) << layer;
+      EXPECT_TRUE(fs::exists(e.path() / LayerFile(layer))) << layer;
     }
     for (const char* layer : kGroundTruthLayers) {
-      EXPECT_TRUE(fs::exists(e.path() / "layers" / (std::string(layer) + ".png"))) << layer;
+      EXPECT_TRUE(fs::exists(e.path() / LayerFile(layer))) << layer;
     }
   }
   EXPECT_EQ(pages, 1);

@@ -59,16 +59,29 @@ TEST(Report3D, SceneReportHasEveryLayerFromEveryViewAndAGltfExport) {
   layers.push_back("3d-grasp-hands");
   for (const std::string& layer : layers) {
     for (const std::string& view : kViews) {
-      const fs::path f = page / "layers" / layer / (view + ".png");
+      const fs::path f = page / "layers" / layer / (view + ".jpg");
       const cv::Mat image = cv::imread(f.string());
       ASSERT_FALSE(image.empty()) << f;
       EXPECT_EQ(image.cols, 320) << f;
       EXPECT_EQ(image.rows, 240) << f;
     }
-    EXPECT_FALSE(fs::exists(page / "layers" / layer / "ring-3.png")) << layer;
+    EXPECT_FALSE(fs::exists(page / "layers" / layer / "ring-3.jpg")) << layer;
+    EXPECT_FALSE(fs::exists(page / "layers" / layer / "camera.png")) << layer;
   }
   const std::string html = Slurp(page / "index.html");
-  EXPECT_NE(html.find("layers/3d-texlets/ring-2.png"), std::string::npos);
+  EXPECT_NE(html.find("src=\"layers/3d-texlets/ring-2.jpg\""), std::string::npos);
+  // The page shows the pair from JPEG copies; the lossless originals stay beside them.
+  for (const char* name : {"left", "right"}) {
+    const cv::Mat copy = cv::imread((page / (std::string(name) + ".jpg")).string());
+    const cv::Mat original = cv::imread((page / (std::string(name) + ".png")).string());
+    ASSERT_FALSE(copy.empty()) << name;
+    ASSERT_EQ(copy.size(), original.size()) << name;
+    EXPECT_LT(cv::norm(copy, original, cv::NORM_L1) / copy.total() / 3, 3.0)
+        << name << ": mean abs difference per channel";
+    EXPECT_NE(html.find("id=\"img-" + std::string(name) + "\" src=\"" + name + ".jpg\""),
+              std::string::npos)
+        << name;
+  }
   EXPECT_NE(html.find("href=\"scene.glb\""), std::string::npos);
   EXPECT_NE(html.find("OpenGL"), std::string::npos) << "the GL implementation is named";
 
@@ -141,20 +154,24 @@ TEST(Report3D, SceneReportHasEveryLayerFromEveryViewAndAGltfExport) {
               std::string::npos);
   }
 
-  // Same inputs, same bytes: the 3D views and the glTF file.
+  // Same inputs, same bytes: the glTF file and every picture (written in parallel, in whatever
+  // order the threads take them).
   const auto r2 =
       RunEcvgrasp("report " + Quote(scene) + " --out " + Quote(dir / "b") + kSmallViews);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   const fs::path page2 = dir / "b" / "scenes" / "can-teabox-apart";
   EXPECT_EQ(Slurp(page / "scene.glb"), Slurp(page2 / "scene.glb"));
-  for (const std::string& layer : layers) {
-    for (const std::string& view : kViews) {
-      const fs::path f = fs::path("layers") / layer / (view + ".png");
+  int pictures = 0;
+  for (const char* folder : {"layers", "pictures"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(page / folder)) {
+      if (!entry.is_regular_file()) continue;
+      const fs::path f = fs::relative(entry.path(), page);
       EXPECT_EQ(Slurp(page / f), Slurp(page2 / f)) << f;
+      ++pictures;
     }
   }
-  for (const auto& entry : fs::directory_iterator(page / "pictures")) {
-    const fs::path f = fs::path("pictures") / entry.path().filename();
+  EXPECT_GE(pictures, static_cast<int>(layers.size() * kViews.size()) + 2 * strips);
+  for (const char* f : {"left.jpg", "right.jpg", "left.png", "right.png"}) {
     EXPECT_EQ(Slurp(page / f), Slurp(page2 / f)) << f;
   }
 }
@@ -166,14 +183,23 @@ TEST(Report3D, RealPairHas3DFeatureLayersButNoTrueGeometry) {
                   " --out " + Quote(dir / "capture") + " --set render.spp=1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path pair = dir / "capture";
-  const auto rep = RunEcvgrasp("report --left " + Quote(pair / "left.png") + " --right " +
-                               Quote(pair / "right.png") + " --calib " + Quote(pair / "calib.yml") +
-                               " --out " + Quote(dir / "report") + kSmallViews);
+  // page.lossless: every picture of the page as PNG, as before JPEG was the default.
+  const auto rep =
+      RunEcvgrasp("report --left " + Quote(pair / "left.png") + " --right " +
+                  Quote(pair / "right.png") + " --calib " + Quote(pair / "calib.yml") + " --out " +
+                  Quote(dir / "report") + kSmallViews + " --set page.lossless=true");
   ASSERT_EQ(rep.exit_code, 0) << rep.err;
   const fs::path page = dir / "report" / "scenes" / "capture-left";
   for (const std::string& layer : kFeatureLayers) {
     EXPECT_TRUE(fs::exists(page / "layers" / layer / "ring-2.png")) << layer;
   }
+  for (const auto& entry : fs::recursive_directory_iterator(page / "layers")) {
+    EXPECT_NE(entry.path().extension(), ".jpg") << entry.path();
+  }
+  EXPECT_FALSE(fs::exists(page / "left.jpg"));
+  const std::string html = Slurp(page / "index.html");
+  EXPECT_NE(html.find("id=\"img-left\" src=\"left.png\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"layers/edges-segments.png\""), std::string::npos);
   EXPECT_FALSE(fs::exists(page / "layers" / "3d-scene"));
   Assimp::Importer importer;
   const aiScene* s = importer.ReadFile((page / "scene.glb").string(), 0);

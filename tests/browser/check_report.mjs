@@ -8,7 +8,8 @@
 //   - an index that does not list every scene: fewer than --scenes N, fewer than the scene
 //     folders beside it, or fewer than its own "N scene(s)" line says;
 //   - layer images that are not the layers' own: two layers showing the same file or the same
-//     pixels, or a layer other than "left" showing the stereo pair's left.png or right.png;
+//     pixels, or a layer other than "left" showing the stereo pair's left.png or right.png (or
+//     the copies the page shows them from);
 //   - a scene page without its Configuration section (a table of every stage's options equal
 //     to options.json) or without its machine-readable files (hierarchy.json with the seven
 //     hierarchy keys, calib.yml, options.json) linked and present;
@@ -187,11 +188,23 @@ if (expectLiteral) {
 const kHierarchyKeys = ['primitives2d', 'segments3d', 'contours', 'contour_pairs', 'texlets', 'surflings', 'surfaces'];
 
 let layersChecked = 0, viewsStepped = 0, filtersChecked = 0, animationsPlayed = 0, contactsChecked = 0;
+const weights = [];
 for (const link of links) {
   await page.goto(link, { waitUntil: 'load' });
   await shot('scene-top');
   const pageFile = fileURLToPath(link);
   const pageDir = path.dirname(pageFile);
+  // Page weight fully viewed: the page and every file it references (every layer, every 3D
+  // view, every strip and side view, scripts, style), each counted once. A figure, not a check.
+  const referenced = await page.evaluate(() => [...new Set(
+    [...document.querySelectorAll('img[src], script[src]')].map((e) => e.src)
+      .concat([...document.querySelectorAll('link[rel="stylesheet"]')].map((e) => e.href)))]);
+  let bytes = fs.statSync(pageFile).size;
+  for (const u of referenced) {
+    const f = u.startsWith('file://') ? fileURLToPath(u) : '';
+    if (f && fs.existsSync(f)) bytes += fs.statSync(f).size;
+  }
+  weights.push(`${path.basename(pageDir)} ${(bytes / 1e6).toFixed(2)} MB`);
   for (const id of ['#img-left', '#img-right']) {
     const ok = await page.$eval(id, (i) => i.complete && i.naturalWidth > 0).catch(() => false);
     if (!ok) problems.push(`${link}: stereo image ${id} not loaded`);
@@ -261,7 +274,10 @@ for (const link of links) {
   // may show the stereo pair's left image.
   const layerImages = await page.$$eval('.layer', (ls) => ls.map((l) => ({
     id: l.id.replace(/^layer-/, ''), src: l.querySelector('img') ? l.querySelector('img').src : '' })));
-  const pairFiles = ['left.png', 'right.png'].map((f) => path.join(pageDir, f));
+  // The pair's lossless originals and the copies the page shows them from (JPEG by default).
+  const pairShown = await page.$$eval('#img-left, #img-right', (is) => is.map((i) => i.src));
+  const pairFiles = ['left.png', 'right.png'].map((f) => path.join(pageDir, f))
+    .concat(pairShown.filter((s) => s.startsWith('file://')).map((s) => fileURLToPath(s)));
   const byFile = new Map();
   const byHash = new Map();
   for (const { id, src } of layerImages) {
@@ -509,4 +525,5 @@ console.log(`ok: ${links.length} scene page(s), ${layersChecked} layer(s) shown,
             `${viewsStepped} 3D view step(s), ${filtersChecked} table filter(s), ` +
             `${animationsPlayed} animation(s) played, ${contactsChecked} grasp(s) with contacts in 2D, ` +
             'no console errors');
+console.log(`page weight fully viewed (the page and every file it references): ${weights.join(', ')}`);
 

@@ -83,16 +83,19 @@ expect_fail index-one-scene "lists 1 of $demo_scenes scenes" --scenes "$demo_sce
 expect_fail index-one-scene "does not list the scene page"
 
 # The page edits below use the one-scene report (a Chromium pass over it is quick).
-# 2. Every layer image points at the page's left.png.
+# 2. Every layer image points at the page's left.png; 2c. ... at the JPEG copy the page shows.
 edit layers-all-left "$evil_dir" "$pages"'
-  for (const p of pages) edit(p, (s) => s.replace(/src="layers\/[^"]+\.png"/g, "src=\"left.png\""));'
+  for (const p of pages) edit(p, (s) => s.replace(/src="layers\/[^"]+\.(png|jpg)"/g, "src=\"left.png\""));'
 expect_fail layers-all-left "shows the stereo image left.png" --scenes 1
+edit layers-all-left-copy "$evil_dir" "$pages"'
+  for (const p of pages) edit(p, (s) => s.replace(/src="layers\/[^"]+\.(png|jpg)"/g, "src=\"left.jpg\""));'
+expect_fail layers-all-left-copy "shows the stereo image left.jpg" --scenes 1
 
 # 2b. Every layer file replaced by a copy of one layer (same pixels under different names).
 edit layers-same-pixels "$evil_dir" "$pages"'
   for (const p of pages) {
     const layers = path.join(path.dirname(p), "layers");
-    const files = fs.readdirSync(layers).filter((f) => f.endsWith(".png"));
+    const files = fs.readdirSync(layers).filter((f) => /\.(png|jpg)$/.test(f));
     for (const f of files) fs.copyFileSync(path.join(layers, files[0]), path.join(layers, f));
   }'
 expect_fail layers-same-pixels "show identical pixels" --scenes 1
