@@ -14,7 +14,7 @@ add_custom_command(
   COMMENT "Embedding report templates")
 
 ecvgrasp_library(ecv_app SOURCES bench_command.cpp bench_report.cpp commands.cpp compare.cpp pipeline.cpp report_writer.cpp stages/stages.cpp
-                         stages/input.cpp stages/edges.cpp stages/texture.cpp stages/grasps.cpp stages/trials.cpp
+                         stages/input.cpp stages/edges.cpp stages/texture.cpp stages/grasps.cpp stages/baselines.cpp stages/trials.cpp
                          ${EMBEDDED_CPP}
                  DEPS ecv_scene ecv_render_embree ecv_stereo ecv_edges ecv_texture ecv_overlay_gt
                       ecv_overlay_edges ecv_overlay_texture ecv_overlay_grasp ecv_grasp ecv_evaluation ecv_io ecv_sim

@@ -231,6 +231,9 @@ void AnalyseScene(const Scene& scene, const fs::path& dir, const PipelineOptions
           discarded[ToString(type)] = {{"collision_visual", c.collision_visual},
                                        {"collision_table", c.collision_table}};
         }
+        for (const BaselineGrasps& b : state.baselines)
+          discarded[b.label] = {{"collision_visual", b.counts.collision_visual},
+                                {"collision_table", b.counts.collision_table}};
       });
   times.analyze_s = SecondsSince(t0);
   for (const auto& [name, value] : result.summary) {
@@ -239,10 +242,25 @@ void AnalyseScene(const Scene& scene, const fs::path& dir, const PipelineOptions
         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
       times.stage_ms.push_back({name.substr(0, name.size() - suffix.size()), std::stod(value)});
   }
-  nlohmann::json grasps;
-  for (auto& [name, content] : result.files)
+  nlohmann::json grasps, baseline_grasps;
+  for (auto& [name, content] : result.files) {
     if (name == "grasps.json") grasps = content;
+    if (name == "baseline_grasps.json") baseline_grasps = content;
+  }
   if (grasps.is_null()) throw WorkError(scene.name + ": the pipeline wrote no grasps.json");
+  if (!baseline_grasps.is_null()) {
+    // The baselines' grasps after the EGAs', ids continuing, so the EGAs' grasps (and trials)
+    // are the same with the baselines on or off.
+    if (baseline_grasps.at("frame") != grasps.at("frame"))
+      throw WorkError(scene.name + ": baseline grasps in another frame than the EGAs'");
+    auto& list = grasps.at("grasps");
+    int next = 0;
+    for (const auto& g : list) next = std::max(next, g.at("id").get<int>() + 1);
+    for (auto g : baseline_grasps.at("grasps")) {
+      g["id"] = next++;
+      list.push_back(std::move(g));
+    }
+  }
   if (args.hierarchy != "off") {
     if (args.hierarchy == "compact") result.hierarchy.erase("primitives2d");
     WriteJsonAtomically(dir / "hierarchy.json", result.hierarchy);
@@ -364,13 +382,24 @@ SceneOutcomes OutcomesFromResult(const fs::path& file) {
   return s;
 }
 
-// summary.json, success_vs_n.csv and per_object.csv of the scene folders named in `names`.
-void WriteSummary(const fs::path& out, const std::vector<std::string>& scene_dirs, int draws) {
+// The run's baselines (bench.json "baselines"; none in runs from before them).
+std::vector<std::string> BaselineTypes(const nlohmann::json& identity) {
+  std::vector<std::string> types;
+  if (identity.contains("baselines"))
+    for (const auto& t : identity.at("baselines")) types.push_back(t.get<std::string>());
+  return types;
+}
+
+// summary.json, success_vs_n.csv and per_object.csv of the scene folders named in `names`;
+// `baselines` are reported as extra types (on their own, not in `combined`).
+void WriteSummary(const fs::path& out, const std::vector<std::string>& scene_dirs, int draws,
+                  const std::vector<std::string>& baselines) {
   std::vector<SceneOutcomes> scenes;
   for (const auto& d : scene_dirs)
     scenes.push_back(OutcomesFromResult(out / "scenes" / d / "result.json"));
   EvaluationOptions opt;
   opt.draws = draws;
+  opt.extra_types = baselines;
   const EvaluationSummary s = Evaluate(scenes, opt);
   const nlohmann::json summary = SummaryToJson(s);
   WriteJsonAtomically(out / "summary.json", summary);
@@ -394,7 +423,14 @@ void ParseShard(const std::string& text, BenchArgs& args) {
 }
 
 void RunBench(const BenchArgs& args, const CommonArgs& common) {
-  const PipelineOptions options = MakePipelineOptions(common.set);
+  // The baselines on unless --no-baselines; the user's --set still wins (it comes later).
+  std::vector<std::string> set;
+  if (args.baselines) set = {"antipodal.enabled=true", "top_down.enabled=true"};
+  set.insert(set.end(), common.set.begin(), common.set.end());
+  const PipelineOptions options = MakePipelineOptions(set);
+  std::vector<std::string> baselines;
+  if (options.antipodal.enabled) baselines.push_back(kAntipodalLabel);
+  if (options.top_down.enabled) baselines.push_back(kTopDownLabel);
   if (args.jobs < 0) throw InputError("bench", "--jobs", "must be >= 0 (0: every core)");
   if (args.hierarchy != "off" && args.hierarchy != "compact" && args.hierarchy != "full")
     throw InputError("bench", "--hierarchy", "must be off, compact or full");
@@ -406,6 +442,7 @@ void RunBench(const BenchArgs& args, const CommonArgs& common) {
     if (static_cast<int>(k % args.shard_count) == args.shard_index - 1) mine.push_back(files[k]);
 
   nlohmann::json identity = RunIdentity(files, args, common);
+  identity["baselines"] = baselines;
   identity["shard"] = fmt::format("{}/{}", args.shard_index, args.shard_count);
   identity["storage"] = {{"hierarchy", args.hierarchy}, {"frames", args.frames}};
   const fs::path bench_file = args.out / "bench.json";
@@ -452,7 +489,7 @@ void RunBench(const BenchArgs& args, const CommonArgs& common) {
                          {"stage_ms", stages}};
     progress.SceneDone(t.trials);
   }
-  WriteSummary(args.out, dirs, args.draws);
+  WriteSummary(args.out, dirs, args.draws, baselines);
   const double wall = SecondsSince(t0);
   // This session's wall-clock figures (a resumed run times only what it did).
   WriteJsonAtomically(args.out / "timings.json",
@@ -511,7 +548,7 @@ void RunMerge(const std::vector<fs::path>& runs, const fs::path& out) {
   merged["shard"] = "1/1";
   merged["merged_from"] = shard_count;
   WriteJsonFile(staged.path() / "bench.json", merged);
-  WriteSummary(staged.path(), names, identity.at("draws").get<int>());
+  WriteSummary(staged.path(), names, identity.at("draws").get<int>(), BaselineTypes(identity));
   staged.Commit();
   spdlog::info("merge: {} scenes from {} runs; wrote {}", names.size(), runs.size(),
                (staged.final_path() / "summary.json").string());

@@ -5,7 +5,8 @@
 //
 // DIR is a resumable run, not a staged output: DIR/bench.json records what the run is (its
 // scenes, shard, options); DIR/scenes/<scene>/ holds per scene, each file written whole and
-// renamed into place: grasps.json and analysis.json after the analysis, trials.jsonl (append-
+// renamed into place: grasps.json (the EGAs' grasps, then the baselines') and analysis.json
+// after the analysis, trials.jsonl (append-
 // only, one finished trial per line, a torn last line ignored), and when every trial has run
 // result.json and trials.csv. A run killed at any point (kill -9) and started again with the
 // same command redoes only unfinished work and ends with the same bytes. The summary
@@ -31,6 +32,10 @@ struct BenchArgs {
   bool frames = false;            // keep every trial's recorded frames (large)
   int draws = 20;                 // random draws per scene for the statistics
   int max_scenes = 0;             // > 0: only the first scenes of the suite (before sharding)
+  // The baselines (antipodal, top-down) through the same trials, their grasps appended to each
+  // scene's grasps.json after the EGAs' and reported as extra types (not in `combined`).
+  // Either can be turned off alone with --set antipodal.enabled=false (top_down.enabled).
+  bool baselines = true;
 };
 
 // Parses "i/n" (1 <= i <= n); throws InputError naming --shard.

@@ -200,6 +200,30 @@ std::vector<Finding> CheckFindings(const nlohmann::json& summary) {
                  have && in(e2) && in(s2) && in(s3),
                  fmt::format("generated per scene: e2 {:.1f}, s2 {:.1f}, s3 {:.1f}", e2, s2, s3)});
   }
+  {
+    // Not the paper's (it had no baselines): the EGA types on average beat each baseline at
+    // N = 1 and at N = max_n over all scenes (N grasps of one generator each, not combined).
+    std::vector<std::string> baselines;
+    for (const auto& x : summary.at("options").at("extra_types"))
+      baselines.push_back(x.get<std::string>());
+    const int last = summary.at("options").at("max_n").get<int>() - 1;
+    const auto ega_mean = [&](int n) {
+      double s = 0;
+      for (const auto& t : six) s += At(c, "all", t, n);
+      return s / six.size();
+    };
+    const bool testable = have && !baselines.empty();
+    bool ok = testable;
+    std::string ev = fmt::format("all scenes, N = 1 / {}: EGA types' mean {} / {}", last + 1,
+                                 Num(ega_mean(0)), Num(ega_mean(last)));
+    for (const auto& b : baselines) {
+      const double b1 = At(c, "all", b, 0), bn = At(c, "all", b, last);
+      if (!(ega_mean(0) > b1 && ega_mean(last) > bn)) ok = false;
+      ev += fmt::format(", {} {} / {}", b, Num(b1), Num(bn));
+    }
+    f.push_back({"The EGAs beat the baselines (ours, not the paper's)", testable, ok, ev,
+                 "the run has no baselines (bench --no-baselines)"});
+  }
   return f;
 }
 
@@ -225,8 +249,7 @@ std::string BenchReportHtml(const nlohmann::json& summary) {
                      !f.testable    ? "na"
                      : f.reproduced ? "yes"
                                     : "no",
-                     verdict,
-                     f.testable ? Esc(f.evidence) : "the suite has no scenes of this category");
+                     verdict, f.testable ? Esc(f.evidence) : Esc(f.not_tested));
   }
   h += "</table>\n<h2>Success versus N (Figs. 6, 7)</h2>\n<div class=\"plots\">\n";
   for (const auto& [cat, _] : summary.at("success_vs_n").items())
@@ -276,18 +299,24 @@ std::string BenchReportHtml(const nlohmann::json& summary) {
   table("Grasps generated per scene: mean (min-max)", count_cell("generated_per_scene"), false);
   table("Attempts (simulated, counted) per scene: mean (min-max)", count_cell("attempts_per_scene"),
         false);
-  h += "<h2>Exclusions by reason (all types)</h2>\n<table><tr><th>category</th>";
+  h += "<h2>Exclusions by reason (the EGAs; each baseline on its own)</h2>\n<table><tr>"
+       "<th>category</th><th>types</th>";
   const std::vector<std::string> reasons = {"collision_visual", "collision_table", "collision",
                                             "unreachable", "sim_failure"};
   for (const auto& r : reasons) h += "<th>" + r + "</th>";
   h += "</tr>\n";
+  std::vector<std::string> rows = {"all"};
+  for (const auto& x : summary.at("options").at("extra_types"))
+    rows.push_back(x.get<std::string>());
   for (const auto& [cat, per_type] : summary.at("exclusions").items()) {
-    h += "<tr><td>" + Esc(cat) + "</td>";
-    for (const auto& r : reasons) {
-      long n = per_type.contains("all") ? per_type["all"].value(r, 0L) : 0L;
-      h += fmt::format("<td>{}</td>", n);
+    for (const auto& t : rows) {
+      h += "<tr><td>" + Esc(cat) + "</td><td>" + (t == "all" ? "EGAs" : Esc(t)) + "</td>";
+      for (const auto& r : reasons) {
+        long n = per_type.contains(t) ? per_type[t].value(r, 0L) : 0L;
+        h += fmt::format("<td>{}</td>", n);
+      }
+      h += "</tr>\n";
     }
-    h += "</tr>\n";
   }
   h += "</table>\n<p>Machine-readable: summary.json, success_vs_n.csv, per_object.csv; per scene "
        "scenes/&lt;scene&gt;/result.json and trials.csv.</p>\n</body></html>\n";

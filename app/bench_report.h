@@ -20,6 +20,7 @@ struct Finding {
   bool testable = false;    // the summary holds the categories the claim is about
   bool reproduced = false;  // testable and our numbers agree
   std::string evidence;     // our numbers
+  std::string not_tested = "the suite has no scenes of this category";  // why, if not testable
 };
 std::vector<Finding> CheckFindings(const nlohmann::json& summary);
 

@@ -164,6 +164,10 @@ int main(int argc, char** argv) {
   bench->add_option("--draws", bench_args.draws, "Random draws per scene (default 20)");
   bench->add_option("--max-scenes", bench_args.max_scenes,
                     "Only the first scenes of the suite (0: all)");
+  bool no_baselines = false;
+  bench->add_flag("--no-baselines", no_baselines,
+                  "Leave out the baselines (antipodal, top-down) that otherwise run through "
+                  "the same trials and are reported beside the EGAs");
   AddCommon(bench, common);
 
   CLI::App* merge = app.add_subcommand(
@@ -203,6 +207,7 @@ int main(int argc, char** argv) {
       ecvgrasp::RunTrialCommand(scene, grasps, out, jobs, common);
     } else if (bench->parsed()) {
       ecvgrasp::ParseShard(shard, bench_args);
+      bench_args.baselines = !no_baselines;
       ecvgrasp::RunBench(bench_args, common);
     } else if (merge->parsed()) {
       ecvgrasp::RunMerge(runs, out);

@@ -20,7 +20,11 @@
 #include "app/report_table.h"
 #include "app/report_writer.h"
 #include "core/edges/edge_branch.h"
+#include "core/grasp/antipodal.h"
+#include "core/grasp/baseline.h"
 #include "core/grasp/ega.h"
+#include "core/grasp/point_cloud.h"
+#include "core/grasp/top_down.h"
 #include "core/io/stereo_frame.h"
 #include "core/scene/scene.h"
 #include "core/sim/scene_trials.h"
@@ -40,6 +44,11 @@ struct PipelineOptions {
   EdgeBranchOptions edges;
   TextureBranchOptions texture;
   GraspOptions grasps;
+  // The baselines (DESIGN section 9; off unless enabled, `bench` enables them): the point
+  // cloud they share, the antipodal sampler and the random top-down grasps.
+  PointCloudOptions point_cloud;
+  AntipodalOptions antipodal;
+  TopDownOptions top_down;
   SimOptions sim;                   // grasp trials (trial, report)
   SceneTrialOptions trials;         // which of a scene's grasps report simulates
   InspectionViewOptions views;      // the 3D views of the report
@@ -52,6 +61,9 @@ struct PipelineOptions {
     edges.VisitStages(v);
     texture.VisitStages(v);
     v("grasps", grasps);
+    v("point_cloud", point_cloud);
+    v("antipodal", antipodal);
+    v("top_down", top_down);
     v("sim", sim);
     v("trials", trials);
     v("views", views);
@@ -80,6 +92,7 @@ struct PipelineState {
   std::optional<EdgeBranchResult> edges;
   std::optional<TextureBranchResult> texture;
   std::optional<GraspSet> grasps;
+  std::vector<BaselineGrasps> baselines;  // the enabled baselines' grasps, in the set's frame
   std::optional<SceneTrials> trials;
 };
 

@@ -4,8 +4,8 @@
 namespace ecvgrasp {
 
 const std::vector<PipelineStage>& PipelineStages() {
-  static const std::vector<PipelineStage> stages = {InputStage(), EdgeStage(), TextureStage(),
-                                                    GraspStage(), TrialStage()};
+  static const std::vector<PipelineStage> stages = {InputStage(), EdgeStage(),     TextureStage(),
+                                                    GraspStage(), BaselineStage(), TrialStage()};
   return stages;
 }
 

@@ -9,11 +9,12 @@
 
 namespace ecvgrasp {
 
-PipelineStage InputStage();    // input.cpp: the left image and ground-truth layers
-PipelineStage EdgeStage();     // edges.cpp: the ECV edge branch
-PipelineStage TextureStage();  // texture.cpp: the ECV texture branch
-PipelineStage GraspStage();    // grasps.cpp: the six EGAs with hand poses
-PipelineStage TrialStage();    // trials.cpp: the grasps' trials in Bullet (report)
+PipelineStage InputStage();     // input.cpp: the left image and ground-truth layers
+PipelineStage EdgeStage();      // edges.cpp: the ECV edge branch
+PipelineStage TextureStage();   // texture.cpp: the ECV texture branch
+PipelineStage GraspStage();     // grasps.cpp: the six EGAs with hand poses
+PipelineStage BaselineStage();  // baselines.cpp: antipodal and top-down baselines (when enabled)
+PipelineStage TrialStage();     // trials.cpp: the grasps' trials in Bullet (report)
 
 // A progress line on stderr for long trial runs ("<what>: trials 12/40, 3.1/s, ETA 9 s"), at
 // most every two seconds and at the end (trials.cpp; `trial` uses it too).

@@ -219,6 +219,7 @@ EvaluationSummary Evaluate(const std::vector<SceneOutcomes>& scenes_in,
   all_types.insert(all_types.end(), options.extra_types.begin(), options.extra_types.end());
   std::vector<std::string> curve_types = all_types;
   curve_types.push_back(kCombinedType);
+  const std::set<std::string> combined_types(options.types.begin(), options.types.end());
 
   EvaluationSummary out;
   out.options = options;
@@ -252,19 +253,21 @@ EvaluationSummary Evaluate(const std::vector<SceneOutcomes>& scenes_in,
       for (const auto& [t, n] : att_count) attempts[cat][t].push_back(n);
       auto& excl = out.exclusions[cat];
       auto& outc = out.outcomes[cat];
+      // "all" sums the types of `combined` only, so extra types (baselines) leave it as is.
       for (const auto& [t, reasons] : s->discarded)
         for (const auto& [reason, n] : reasons) {
           excl[t][reason] += n;
-          excl["all"][reason] += n;
+          if (combined_types.count(t)) excl["all"][reason] += n;
         }
       for (const GraspOutcome& g : s->grasps) {
         const std::string o = ToString(g.outcome);
+        const bool in_all = combined_types.count(g.type) > 0;
         if (IsExcluded(g.outcome)) {
           ++excl[g.type][o];
-          ++excl["all"][o];
+          if (in_all) ++excl["all"][o];
         }
         ++outc[g.type][o];
-        ++outc["all"][o];
+        if (in_all) ++outc["all"][o];
       }
     }
   }

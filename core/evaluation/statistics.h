@@ -89,7 +89,7 @@ struct EvaluationSummary {
   std::map<std::string, std::map<std::string, CountStats>> generated_per_scene;
   std::map<std::string, std::map<std::string, CountStats>> attempts_per_scene;
   // [category][type][reason]: collision_visual, collision_table, collision, unreachable,
-  // sim_failure
+  // sim_failure; type "all" sums `types` (not extra_types), here and in `outcomes`
   std::map<std::string, std::map<std::string, std::map<std::string, long>>> exclusions;
   // [category][type][outcome]: every trial outcome, counted
   std::map<std::string, std::map<std::string, std::map<std::string, long>>> outcomes;

@@ -3,11 +3,13 @@
 // the full suite): every scene finished with its results, shards merged (also when GNU parallel
 // runs them at once) equal one run byte for byte, a run killed with SIGKILL mid-trials and
 // resumed equals an uninterrupted one, a scene's stored outputs stay under 3 MB, bad arguments
-// are exit 2.
+// are exit 2; the baselines (on by default) appear in the summary with trials and leave the
+// EGAs' results as they are without them.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -84,7 +86,13 @@ TEST_F(BenchCli, EveryScenesTrialsAreInItsResultAndTheSummary) {
     for (const char* type : {"e2EGA1", "s3EGA1", "combined"})
       EXPECT_EQ(summary.at("success_vs_n").at(cat).at(type).size(), 10u) << cat << " " << type;
   }
+  // The baselines are on by default: their own curves, not in combined.
+  EXPECT_EQ(summary.at("options").at("extra_types"),
+            nlohmann::json::array({"antipodal", "top-down"}));
+  for (const char* type : {"antipodal", "top-down"})
+    EXPECT_EQ(summary.at("success_vs_n").at("all").at(type).size(), 10u) << type;
   long trials = 0;
+  std::map<std::string, long> baseline_trials;
   for (const std::string& s : SceneNames()) {
     const fs::path dir = run / "scenes" / s;
     const nlohmann::json grasps = nlohmann::json::parse(Slurp(dir / "grasps.json"));
@@ -93,16 +101,88 @@ TEST_F(BenchCli, EveryScenesTrialsAreInItsResultAndTheSummary) {
     ASSERT_EQ(result.at("trials").size(), grasps.at("grasps").size()) << s;
     for (size_t i = 0; i < grasps.at("grasps").size(); ++i)
       EXPECT_EQ(result["trials"][i]["grasp_id"], grasps["grasps"][i]["id"]) << s;
-    trials += static_cast<long>(grasps.at("grasps").size());
+    bool baseline_seen = false;
+    for (const auto& g : grasps.at("grasps")) {
+      const std::string type = g.at("type").get<std::string>();
+      if (type == "antipodal" || type == "top-down") {
+        EXPECT_EQ(g.at("source").at("baseline"), type) << s;
+        ++baseline_trials[type];
+        baseline_seen = true;
+      } else {
+        EXPECT_FALSE(baseline_seen) << s << ": the EGAs' grasps come first";
+        ++trials;
+      }
+    }
     EXPECT_FALSE(fs::exists(dir / "trials.jsonl")) << s;    // folded into result.json
     EXPECT_FALSE(fs::exists(dir / "hierarchy.json")) << s;  // off by default
     EXPECT_LT(FolderBytes(dir), 3u << 20) << s;
   }
+  // "all" counts the EGAs' trials; each baseline's are counted under its name.
   long counted = 0;
   for (const auto& [outcome, n] : summary.at("outcomes").at("all").at("all").items())
     counted += n.get<long>();
   EXPECT_EQ(counted, trials);
   EXPECT_GT(trials, 0);
+  // On these three scenes the antipodal sampler finds no pair that survives the checks (from
+  // one view no two opposite faces are seen; README "Known limits"); top-down grasps do.
+  EXPECT_GT(baseline_trials["top-down"], 0);
+  for (const char* type : {"antipodal", "top-down"}) {
+    EXPECT_TRUE(summary.at("generated_per_scene").at("all").contains(type)) << type;
+    long n = 0;
+    const auto& outcomes = summary.at("outcomes").at("all");
+    if (outcomes.contains(type))
+      for (const auto& [outcome, k] : outcomes.at(type).items()) n += k.get<long>();
+    EXPECT_EQ(n, baseline_trials[type]) << type;
+  }
+  const std::string page = Slurp(run / "report.html");
+  EXPECT_NE(page.find("The EGAs beat the baselines"), std::string::npos);
+  EXPECT_NE(page.find(">top-down<"), std::string::npos);
+}
+
+// Everything but the baselines' entries: their keys anywhere, their grasps and trials.
+nlohmann::json WithoutBaselines(nlohmann::json j) {
+  if (j.is_object()) {
+    j.erase("antipodal");
+    j.erase("top-down");
+    if (j.contains("extra_types")) j["extra_types"] = nlohmann::json::array();
+    for (auto it = j.begin(); it != j.end(); ++it) *it = WithoutBaselines(*it);
+    if (j.contains("grasps") && j["grasps"].is_array()) {
+      nlohmann::json kept = nlohmann::json::array();
+      for (const auto& g : j["grasps"])
+        if (!g.contains("source") || !g["source"].contains("baseline")) kept.push_back(g);
+      j["grasps"] = kept;
+    }
+    if (j.contains("trials") && j["trials"].is_array()) {
+      nlohmann::json kept = nlohmann::json::array();
+      for (const auto& t : j["trials"])
+        if (t.at("type") != "antipodal" && t.at("type") != "top-down") kept.push_back(t);
+      j["trials"] = kept;
+    }
+  } else if (j.is_array()) {
+    for (auto it = j.begin(); it != j.end(); ++it) *it = WithoutBaselines(*it);
+  }
+  return j;
+}
+
+// The six EGA types' results are the same with the baselines on (the default) or off.
+TEST_F(BenchCli, BaselinesOffLeaveTheEgaResultsAsTheyWere) {
+  const auto r =
+      RunEcvgrasp("bench " + Quote(Suite()) + " --no-baselines --out " + Quote(Run("off")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = [](const fs::path& f) { return nlohmann::json::parse(Slurp(f)); };
+  const nlohmann::json off = json(Run("off") / "summary.json");
+  EXPECT_EQ(off.at("options").at("extra_types"), nlohmann::json::array());
+  EXPECT_FALSE(off.at("success_vs_n").at("all").contains("antipodal"));
+  EXPECT_EQ(WithoutBaselines(json(Run("single") / "summary.json")), off);
+  for (const std::string& s : SceneNames()) {
+    for (const char* f : {"grasps.json", "result.json"}) {
+      const nlohmann::json a = json(Run("single") / "scenes" / s / f);
+      const nlohmann::json b = json(Run("off") / "scenes" / s / f);
+      EXPECT_NE(a, b) << s << "/" << f << ": the baselines added nothing";
+      EXPECT_EQ(WithoutBaselines(a), b) << s << "/" << f;
+    }
+  }
+  EXPECT_EQ(Slurp(Run("off") / "report.html").find(">antipodal<"), std::string::npos);
 }
 
 TEST_F(BenchCli, ShardsMergedEqualOneRunByteForByte) {

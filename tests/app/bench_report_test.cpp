@@ -6,12 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "core/evaluation/statistics.h"
 
 namespace ecvgrasp {
 namespace {
 
-nlohmann::json HandMadeSummary() {
+// `baseline`: with an "antipodal" baseline whose one attempt per scene has this outcome.
+nlohmann::json HandMadeSummary(std::optional<TrialOutcome> baseline = std::nullopt) {
   // Standing: one object whose only attempt, an s3EGA1, succeeds. Lying: every attempt fails.
   SceneOutcomes st{
       "st", "single/standing", "<b>&box", {{0, "s3EGA1", TrialOutcome::kNoSlip, 1}}, {}};
@@ -22,12 +25,17 @@ nlohmann::json HandMadeSummary() {
                    {}};
   EvaluationOptions o;
   o.draws = 0;
+  if (baseline) {
+    o.extra_types = {"antipodal"};
+    st.grasps.push_back({5, "antipodal", *baseline, 0});
+    ly.grasps.push_back({5, "antipodal", *baseline, 0});
+  }
   return SummaryToJson(Evaluate({st, ly}, o));
 }
 
 TEST(BenchReport, FindingsFollowTheNumbers) {
   const std::vector<Finding> f = CheckFindings(HandMadeSummary());
-  ASSERT_EQ(f.size(), 7u);
+  ASSERT_EQ(f.size(), 8u);
   // Surface types: s3EGA1 0.5 over all scenes; edge types 0.
   EXPECT_TRUE(f[0].testable && f[0].reproduced) << f[0].evidence;
   EXPECT_TRUE(f[1].testable && f[1].reproduced) << f[1].evidence;  // s3EGA1 best standing
@@ -36,6 +44,18 @@ TEST(BenchReport, FindingsFollowTheNumbers) {
   EXPECT_TRUE(f[4].testable && f[4].reproduced) << f[4].evidence;   // lying 0 < standing 1
   EXPECT_FALSE(f[5].testable);                                      // no pairs in the suite
   EXPECT_TRUE(f[6].testable && !f[6].reproduced) << f[6].evidence;  // 0-1 grasps per scene
+  EXPECT_FALSE(f[7].testable);                                      // no baselines
+}
+
+TEST(BenchReport, EgasBeatTheBaselinesWhenTheirMeanIsHigherAtOneAndTenGrasps) {
+  // The EGA types' mean at N = 1 over all scenes: s3EGA1 0.5, the others 0 -> 1/12.
+  const Finding worse = CheckFindings(HandMadeSummary(TrialOutcome::kMiss)).at(7);
+  EXPECT_TRUE(worse.testable && worse.reproduced) << worse.evidence;
+  EXPECT_NE(worse.evidence.find("antipodal 0.00 / 0.00"), std::string::npos) << worse.evidence;
+  const Finding better = CheckFindings(HandMadeSummary(TrialOutcome::kLowSlip)).at(7);
+  EXPECT_TRUE(better.testable && !better.reproduced) << better.evidence;
+  const std::string page = BenchReportHtml(HandMadeSummary(TrialOutcome::kMiss));
+  EXPECT_NE(page.find("<th>antipodal</th>"), std::string::npos);
 }
 
 TEST(BenchReport, PageEscapesNamesHasAPlotPerCategoryAndIsDeterministic) {

@@ -193,6 +193,11 @@ TEST(Evaluate, ExtraTypesAreReportedButNotCombined) {
   const auto& st = s.success_vs_n.at("single/standing");
   ExpectCurve(st.at("antipodal"), std::vector<double>(10, 0.5));
   EXPECT_NEAR(st.at("combined")[0], 0.3125, 1e-9);
+  // "all" in outcomes and exclusions sums the combined types only: as without the baseline.
+  const EvaluationSummary without = Evaluate(Table(), Exact());
+  EXPECT_EQ(s.outcomes.at("all").at("antipodal").at("no_slip"), 1);
+  EXPECT_EQ(s.outcomes.at("all").at("all"), without.outcomes.at("all").at("all"));
+  EXPECT_EQ(s.exclusions.at("all").at("all"), without.exclusions.at("all").at("all"));
 }
 
 TEST(Evaluate, RejectsBadOptionsAndDuplicateScenes) {
