@@ -184,7 +184,8 @@ TEST(TopDownBaseline, SeededAndNothingWithoutATable) {
   TopDownOptions o;
   o.candidates = 10;
   const auto json = [&](const TopDownOptions& opt) {
-    return GraspFileToJson(BaselinesToGraspFile({SampleTopDownGrasps(OnTable(pts), ctx.Hand(), opt)}));
+    return GraspFileToJson(
+        BaselinesToGraspFile({SampleTopDownGrasps(OnTable(pts), ctx.Hand(), opt)}));
   };
   const nlohmann::json first = json(o);
   EXPECT_EQ(json(o), first);
@@ -219,7 +220,7 @@ TEST(ObjectCloud, APlaneFacingTheCameraHasNormalsTowardsItAndIsGoneAsTheTable) {
   cv::Mat disparity(120, 160, CV_32FC1, cv::Scalar(rig.DisparityFromDepth(z)));
   disparity.at<float>(0, 0) = std::numeric_limits<float>::quiet_NaN();
   PointCloudOptions o;
-  o.pixel_step = 2;     // 11 mm between points at 0.8 m
+  o.pixel_step = 2;  // 11 mm between points at 0.8 m
   o.normal_radius = 0.05;
   const ObjectCloud all = MakeObjectCloud(disparity, rig, nullptr, o);
   EXPECT_FALSE(all.has_table);
