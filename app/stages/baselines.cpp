@@ -24,8 +24,9 @@ ReportTable CountsTable(const std::vector<BaselineGrasps>& sets) {
       "(baseline_grasps.json holds the kept ones).";
   for (const BaselineGrasps& s : sets)
     for (const std::string& note : s.notes) t.caption += " " + s.label + ": " + note + ".";
-  t.columns = {"baseline",    "draws",   "rejected",     "generated",
-               "unreachable", "collision (visual)", "collision (table)", "kept"};
+  t.columns = {"baseline",          "draws",       "rejected",
+               "generated",         "unreachable", "collision (visual)",
+               "collision (table)", "kept"};
   t.numeric.assign(t.columns.size(), true);
   t.numeric[0] = false;
   for (const BaselineGrasps& s : sets) {
@@ -66,7 +67,8 @@ PipelineStage BaselineStage() {
       timer.Done("top-down");
     }
     if (state.frame.rig.world_from_cam)
-      for (BaselineGrasps& b : state.baselines) TransformToWorld(b, *state.frame.rig.world_from_cam);
+      for (BaselineGrasps& b : state.baselines)
+        TransformToWorld(b, *state.frame.rig.world_from_cam);
   };
   s.to_json = [](const PipelineState& state, nlohmann::json& hierarchy) {
     if (state.baselines.empty()) return;

@@ -126,7 +126,7 @@ BaselineGrasps SampleAntipodalGrasps(const ObjectCloud& cloud, const BaselineHan
               const Vector3d d = pts[j].position - a.position;
               const double len = d.norm();
               if (len < g.min_span || len > g.max_span) return;
-              if (-a.normal.dot(d) < len * cos_beta) return;     // outside a's cone
+              if (-a.normal.dot(d) < len * cos_beta) return;      // outside a's cone
               if (pts[j].normal.dot(d) < len * cos_beta) return;  // outside b's cone
               partners.push_back(j);
             });

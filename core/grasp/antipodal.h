@@ -32,7 +32,8 @@ struct AntipodalOptions {
   template <class V>
   void Visit(V&& v) {
     v("enabled", enabled, "generate the antipodal baseline's grasps (bench: on by default)");
-    v("candidates", candidates, "pairs: antipodal pairs per scene turned into grasps; in [1, 10000]");
+    v("candidates", candidates,
+      "pairs: antipodal pairs per scene turned into grasps; in [1, 10000]");
     v("max_draws", max_draws, "draws: random first contacts before giving up; in [1, 1000000]");
     v("approach_spread_deg", approach_spread_deg,
       "deg: random turn of the approach about the closing line; in [0, 180]");

@@ -61,8 +61,8 @@ GraspFile BaselinesToGraspFile(const std::vector<BaselineGrasps>& sets) {
   if (!sets.empty()) file.frame = sets.front().frame;
   for (const BaselineGrasps& s : sets) {
     if (s.frame != file.frame)
-      throw WorkError("baselines: grasp sets in different frames (" + s.frame + ", " +
-                      file.frame + ")");
+      throw WorkError("baselines: grasp sets in different frames (" + s.frame + ", " + file.frame +
+                      ")");
     for (GraspRecord r : s.grasps) {
       r.id = static_cast<int>(file.grasps.size());
       file.grasps.push_back(std::move(r));

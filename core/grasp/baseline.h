@@ -33,11 +33,11 @@ struct BaselineCounts {
 };
 
 struct BaselineGrasps {
-  std::string label;                 // the grasps' type in outputs: "antipodal", "top-down"
-  std::string frame = "camera";      // "camera" (left camera) or "world"
-  std::vector<GraspRecord> grasps;   // kept, ids 0, 1, ... in list order
+  std::string label;                // the grasps' type in outputs: "antipodal", "top-down"
+  std::string frame = "camera";     // "camera" (left camera) or "world"
+  std::vector<GraspRecord> grasps;  // kept, ids 0, 1, ... in list order
   BaselineCounts counts;
-  std::vector<std::string> notes;    // why nothing was generated, e.g. "no table plane"
+  std::vector<std::string> notes;  // why nothing was generated, e.g. "no table plane"
 };
 
 // What a baseline shares with the EGAs: the hand, its span and friction (GraspOptions: mu,

@@ -22,8 +22,8 @@ void PointCloudOptions::Check() const {
     throw InputError("--set", "point_cloud.min_height", "must be in [0, 0.1] m");
 }
 
-ObjectCloud MakeObjectCloud(const cv::Mat& disparity, const StereoRig& rig,
-                            const TablePlane* table, const PointCloudOptions& o) {
+ObjectCloud MakeObjectCloud(const cv::Mat& disparity, const StereoRig& rig, const TablePlane* table,
+                            const PointCloudOptions& o) {
   o.Check();
   ObjectCloud cloud;
   if (disparity.empty()) return cloud;

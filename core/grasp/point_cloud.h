@@ -27,8 +27,7 @@ struct PointCloudOptions {
     v("pixel_step", pixel_step, "px: grid step of the points taken from the disparity; in [1, 16]");
     v("normal_window", normal_window,
       "samples: half size of the neighbourhood of a normal; in [1, 10]");
-    v("normal_radius", normal_radius,
-      "m: 3D radius of the neighbours of a normal; in (0, 0.1]");
+    v("normal_radius", normal_radius, "m: 3D radius of the neighbours of a normal; in (0, 0.1]");
     v("min_height", min_height, "m: height above the table still the table's; in [0, 0.1]");
   }
   void Check() const;  // throws InputError("--set", "point_cloud.<field>", ...)
@@ -51,7 +50,7 @@ struct ObjectCloud {
 // From a CV_32FC1 disparity (NaN invalid, core/stereo/disparity.h) of the rig's left image.
 // `table` may be null or not found: then no point is removed. Points without enough
 // neighbours for a normal are left out.
-ObjectCloud MakeObjectCloud(const cv::Mat& disparity, const StereoRig& rig,
-                            const TablePlane* table, const PointCloudOptions& options);
+ObjectCloud MakeObjectCloud(const cv::Mat& disparity, const StereoRig& rig, const TablePlane* table,
+                            const PointCloudOptions& options);
 
 }  // namespace ecvgrasp

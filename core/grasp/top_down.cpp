@@ -123,7 +123,8 @@ BaselineGrasps SampleTopDownGrasps(const ObjectCloud& cloud, const BaselineHand&
     ++out.counts.draws;
     const size_t k = std::uniform_int_distribution<size_t>(0, objs.size() - 1)(rng);
     const Object& obj = objs[k];
-    const auto cell = obj.cells[std::uniform_int_distribution<size_t>(0, obj.cells.size() - 1)(rng)];
+    const auto cell =
+        obj.cells[std::uniform_int_distribution<size_t>(0, obj.cells.size() - 1)(rng)];
     const Vector2d pos((cell.first + unit(rng)) * footprint_cell,
                        (cell.second + unit(rng)) * footprint_cell);
     const double theta = unit(rng) * kPi;
@@ -152,8 +153,7 @@ BaselineGrasps SampleTopDownGrasps(const ObjectCloud& cloud, const BaselineHand&
     FinishBaselineGrasp(cand, hand, out);
   }
   if (out.counts.generated == 0)
-    out.notes.push_back("no top-down grasp fits in " + std::to_string(out.counts.draws) +
-                        " draws");
+    out.notes.push_back("no top-down grasp fits in " + std::to_string(out.counts.draws) + " draws");
   return out;
 }
 

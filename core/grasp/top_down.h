@@ -21,13 +21,13 @@ namespace ecvgrasp {
 inline constexpr const char* kTopDownLabel = "top-down";
 
 struct TopDownOptions {
-  bool enabled = false;        // the pipeline runs it (`bench` turns it on; --no-baselines there)
-  int candidates = 30;         // grasps per scene turned into hand poses (fewer if none fit)
-  int max_draws = 600;         // random positions drawn before giving up
-  double cluster_cell = 0.01;  // m: cells connecting the points of one object
-  int min_cluster_points = 30;     // points: smaller clusters are noise, not objects
-  double band_half_width = 0.01;   // m: points this close to the closing line give its contacts
-  double grasp_depth = 0.02;       // m: contacts this far below the object's top
+  bool enabled = false;         // the pipeline runs it (`bench` turns it on; --no-baselines there)
+  int candidates = 30;          // grasps per scene turned into hand poses (fewer if none fit)
+  int max_draws = 600;          // random positions drawn before giving up
+  double cluster_cell = 0.01;   // m: cells connecting the points of one object
+  int min_cluster_points = 30;  // points: smaller clusters are noise, not objects
+  double band_half_width = 0.01;     // m: points this close to the closing line give its contacts
+  double grasp_depth = 0.02;         // m: contacts this far below the object's top
   double min_contact_height = 0.02;  // m: contacts at least this high above the table
   int seed = 1;                      // std::mt19937 seed
 
