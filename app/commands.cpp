@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -326,14 +327,19 @@ fs::path RunReport(const std::vector<fs::path>& scene_files,
       page.compare = CompareSection(others[i], page.options, mine, names, link);
       page.compare_image = others[i].surfaces_image;
     }
+    // scene.glb is written beside the page's own files (assimp's exporter is one thread).
+    tbb::task_group gltf;
     if (!result.content_3d.children.empty()) {
-      const auto t_gltf = std::chrono::steady_clock::now();
       page.gltf_file = "scene.glb";
-      WriteGltf(dir / page.gltf_file, result.content_3d);
-      page.summary.push_back(
-          {"report: writing scene.glb (ms)", fmt::format("{:.0f}", 1000 * SecondsSince(t_gltf))});
+      gltf.run([&] { WriteGltf(dir / page.gltf_file, result.content_3d); });
     }
-    WriteScenePage(dir, page);
+    try {
+      WriteScenePage(dir, page);
+    } catch (...) {
+      gltf.wait();
+      throw;
+    }
+    gltf.wait();
 
     // A small JPEG: the index of a 256-scene suite loads 256 of them.
     cv::Mat thumb;

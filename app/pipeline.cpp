@@ -2,9 +2,12 @@
 #include "app/pipeline.h"
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <chrono>
+#include <exception>
 #include <map>
+#include <thread>
 
 #include "core/common/options.h"
 #include "core/common/timer.h"
@@ -80,74 +83,53 @@ nlohmann::json OptionCatalogue(const PipelineOptions& options) {
   return stages;
 }
 
-AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
-                            bool draw_layers, const Scene* scene,
-                            const std::function<void(const PipelineState&)>& inspect) {
-  AnalysisResult result;
-  PipelineState state(frame, scene);
-  std::vector<Layer3D> layers_3d;
-  std::vector<RowPictures3D> pictures_3d;
+namespace {
+
+// What one stage adds to the result besides running: its hierarchy keys, layers, files,
+// tables and page data. Stages only read the state here, so these run in parallel.
+struct StageOutputs {
+  nlohmann::json hierarchy = nlohmann::json::object();
+  std::vector<ReportLayer> layers;
+  std::vector<std::pair<std::string, nlohmann::json>> files, page_data;
+  std::vector<std::pair<std::string, std::string>> raw_files;
+  std::vector<ReportTable> tables;
+};
+
+StageOutputs CollectStageOutputs(const PipelineStage& stage, const PipelineState& state,
+                                 bool draw_layers) {
+  StageOutputs out;
+  if (stage.to_json) stage.to_json(state, out.hierarchy);
+  if (stage.files) out.files = stage.files(state);
+  if (stage.raw_files) out.raw_files = stage.raw_files(state);
+  if (draw_layers && stage.layers) out.layers = stage.layers(state);
+  if (draw_layers && stage.tables) out.tables = stage.tables(state);
+  if (draw_layers && stage.page_data) out.page_data = stage.page_data(state);
+  return out;
+}
+
+template <class T>
+void Append(std::vector<T>& to, std::vector<T>& from) {
+  for (T& x : from) to.push_back(std::move(x));
+}
+
+// The 3D views and row pictures, drawn by OSMesa on the calling thread (its context is current
+// there only).
+struct Drawn3D {
+  std::vector<ReportLayer> layers;
+  std::vector<ReportPictures> pictures;
+  ExportNode content;
+  std::string gl_renderer;
   std::vector<std::pair<std::string, std::string>> timing_rows;
-  // The report's own work besides the stages (drawing layers, building JSON records), ms.
-  double layers_ms = 0, records_ms = 0;
-  using Clock = std::chrono::steady_clock;
-  auto ms_since = [](Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  };
-  for (const PipelineStage& stage : PipelineStages()) {
-    if (stage.run) {
-      std::vector<std::pair<std::string, double>> timings_ms;
-      stage.run(options, state, timings_ms);
-      for (const auto& [step, ms] : timings_ms) {
-        timing_rows.push_back(
-            {fmt::format("{}: {} (ms)", stage.name, step), fmt::format("{:.0f}", ms)});
-      }
-    }
-    auto t0 = Clock::now();
-    if (stage.to_json) stage.to_json(state, result.hierarchy);
-    if (stage.counts) {
-      for (const StageCount& c : stage.counts(state)) {
-        result.summary.push_back(
-            {c.name, c.of >= 0 ? fmt::format("{} / {}", c.value, c.of) : std::to_string(c.value)});
-        if (!c.headline.empty()) result.headline_counts.push_back({c.headline, c.value, "", c.of});
-      }
-    }
-    records_ms += ms_since(t0);
-    t0 = Clock::now();
-    if (draw_layers && stage.layers) {
-      for (ReportLayer& l : stage.layers(state)) result.layers.push_back(std::move(l));
-    }
-    layers_ms += ms_since(t0);
-    t0 = Clock::now();
-    if (stage.files) {
-      for (auto& f : stage.files(state)) result.files.push_back(std::move(f));
-    }
-    if (stage.raw_files) {
-      for (auto& f : stage.raw_files(state)) result.raw_files.push_back(std::move(f));
-    }
-    if (draw_layers && stage.tables) {
-      for (ReportTable& t : stage.tables(state)) result.tables.push_back(std::move(t));
-    }
-    if (draw_layers && stage.page_data) {
-      for (auto& d : stage.page_data(state)) result.page_data.push_back(std::move(d));
-    }
-    records_ms += ms_since(t0);
-    if (draw_layers && stage.layers_3d) {
-      for (Layer3D& l : stage.layers_3d(options, state)) layers_3d.push_back(std::move(l));
-    }
-    if (draw_layers && stage.pictures_3d) {
-      for (RowPictures3D& p : stage.pictures_3d(options, state))
-        pictures_3d.push_back(std::move(p));
-    }
-  }
-  timing_rows.push_back({"report: JSON records (ms)", fmt::format("{:.0f}", records_ms)});
-  if (draw_layers) {
-    timing_rows.push_back({"report: 2D layers (ms)", fmt::format("{:.0f}", layers_ms)});
-  }
-  std::optional<InspectionRenderer> renderer;
-  if (draw_layers && (!layers_3d.empty() || !pictures_3d.empty()))
-    renderer.emplace(options.inspect);
-  if (draw_layers && !layers_3d.empty()) {
+};
+
+Drawn3D Draw3D(const StereoFrame& frame, const PipelineOptions& options, const Scene* scene,
+               const std::vector<Layer3D>& layers_3d,
+               const std::vector<RowPictures3D>& pictures_3d) {
+  Drawn3D out;
+  if (layers_3d.empty() && pictures_3d.empty()) return out;
+  InspectionRenderer renderer(options.inspect);
+  out.gl_renderer = renderer.gl_description();
+  if (!layers_3d.empty()) {
     // 3D layers after every 2D one, each from the left camera and a ring around the objects.
     std::vector<std::pair<std::string, double>> ms;
     StageTimer timer(ms);
@@ -156,13 +138,10 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     const std::vector<InspectionView> views = MakeInspectionViews(frame.rig, focus, options.views);
     DrawList backdrop;
     if (scene) AddSceneBackdrop(*scene, backdrop);
-    for (ReportLayer& l : RenderReportLayers3D(layers_3d, backdrop, views, *renderer)) {
-      result.layers.push_back(std::move(l));
-    }
-    result.content_3d = ExportTree(scene ? scene->name : "scene", layers_3d);
-    result.gl_renderer = renderer->gl_description();
+    out.layers = RenderReportLayers3D(layers_3d, backdrop, views, renderer);
+    out.content = ExportTree(scene ? scene->name : "scene", layers_3d);
     timer.Done("3D views");
-    timing_rows.push_back(
+    out.timing_rows.push_back(
         {fmt::format("3D views: {} layers x {} views (ms)", layers_3d.size(), views.size()),
          fmt::format("{:.0f}", ms.back().second)});
   }
@@ -172,14 +151,102 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
     StageTimer timer(ms);
     long frames = 0;
     for (const RowPictures3D& p : pictures_3d) {
-      result.pictures.push_back(RenderPictures(p, *renderer));
+      out.pictures.push_back(RenderPictures(p, renderer));
       frames += p.frame_count;
     }
     timer.Done("pictures");
-    timing_rows.push_back(
+    out.timing_rows.push_back(
         {fmt::format("3D pictures: {} ({} frames) (ms)", pictures_3d.size(), frames),
          fmt::format("{:.0f}", ms.back().second)});
   }
+  return out;
+}
+
+}  // namespace
+
+AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& options,
+                            bool draw_layers, const Scene* scene,
+                            const std::function<void(const PipelineState&)>& inspect) {
+  AnalysisResult result;
+  PipelineState state(frame, scene);
+  std::vector<Layer3D> layers_3d;
+  std::vector<RowPictures3D> pictures_3d;
+  std::vector<std::pair<std::string, std::string>> timing_rows;
+  const std::vector<PipelineStage>& stages = PipelineStages();
+  // Each stage runs on what the earlier ones produced; what it shows of itself comes after.
+  for (const PipelineStage& stage : stages) {
+    if (stage.run) {
+      std::vector<std::pair<std::string, double>> timings_ms;
+      stage.run(options, state, timings_ms);
+      for (const auto& [step, ms] : timings_ms) {
+        timing_rows.push_back(
+            {fmt::format("{}: {} (ms)", stage.name, step), fmt::format("{:.0f}", ms)});
+      }
+    }
+    if (stage.counts) {
+      for (const StageCount& c : stage.counts(state)) {
+        result.summary.push_back(
+            {c.name, c.of >= 0 ? fmt::format("{} / {}", c.value, c.of) : std::to_string(c.value)});
+        if (!c.headline.empty()) result.headline_counts.push_back({c.headline, c.value, "", c.of});
+      }
+    }
+    if (draw_layers && stage.layers_3d) {
+      for (Layer3D& l : stage.layers_3d(options, state)) layers_3d.push_back(std::move(l));
+    }
+    if (draw_layers && stage.pictures_3d) {
+      for (RowPictures3D& p : stage.pictures_3d(options, state))
+        pictures_3d.push_back(std::move(p));
+    }
+  }
+
+  // The 3D views on a thread of their own (OSMesa's context, llvmpipe's own rasteriser threads)
+  // while the stages' JSON records and 2D layers are built on the others: the two are
+  // independent and each alone leaves a core idle much of the time.
+  Drawn3D drawn;
+  std::exception_ptr failed_3d;
+  std::thread thread_3d;
+  if (draw_layers) {
+    thread_3d = std::thread([&] {
+      try {
+        drawn = Draw3D(frame, options, scene, layers_3d, pictures_3d);
+      } catch (...) {
+        failed_3d = std::current_exception();
+      }
+    });
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<StageOutputs> outputs(stages.size());
+  std::exception_ptr failed_2d;
+  try {
+    tbb::parallel_for(size_t(0), stages.size(), [&](size_t i) {
+      outputs[i] = CollectStageOutputs(stages[i], state, draw_layers);
+    });
+  } catch (...) {
+    failed_2d = std::current_exception();
+  }
+  const double records_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (thread_3d.joinable()) thread_3d.join();
+  if (failed_2d) std::rethrow_exception(failed_2d);
+  if (failed_3d) std::rethrow_exception(failed_3d);
+
+  for (StageOutputs& o : outputs) {
+    for (auto& [key, value] : o.hierarchy.items()) result.hierarchy[key] = std::move(value);
+    Append(result.layers, o.layers);
+    Append(result.files, o.files);
+    Append(result.raw_files, o.raw_files);
+    Append(result.tables, o.tables);
+    Append(result.page_data, o.page_data);
+  }
+  timing_rows.push_back({draw_layers
+                             ? "report: JSON records and 2D layers, beside the 3D views (ms)"
+                             : "JSON records (ms)",
+                         fmt::format("{:.0f}", records_ms)});
+  Append(result.layers, drawn.layers);  // 3D layers after every 2D one
+  result.pictures = std::move(drawn.pictures);
+  result.content_3d = std::move(drawn.content);
+  result.gl_renderer = drawn.gl_renderer;
+  Append(timing_rows, drawn.timing_rows);
   for (auto& row : timing_rows) result.summary.push_back(std::move(row));
   if (inspect) inspect(state);
   return result;
