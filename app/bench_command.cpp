@@ -16,6 +16,7 @@
 
 #include "app/bench_report.h"
 #include "app/pipeline.h"
+#include "app/report_writer.h"
 #include "core/common/errors.h"
 #include "core/evaluation/statistics.h"
 #include "core/grasp/grasp.h"
@@ -53,7 +54,9 @@ void WriteFileAtomically(const fs::path& file, const std::string& text) {
     throw WorkError(fmt::format("{}: cannot rename into place: {}", file.string(), ec.message()));
 }
 void WriteJsonAtomically(const fs::path& file, const nlohmann::json& j) {
-  WriteFileAtomically(file, j.dump(1) + "\n");
+  WriteFileAtomically(
+      file,
+      j.dump(OutputJsonLayout(file.filename().string()) == JsonLayout::kCompact ? -1 : 1) + "\n");
 }
 
 TrialOutcome OutcomeFromString(const std::string& s, const std::string& where) {

@@ -218,9 +218,12 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
     }
   }
   const AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/false);
-  WriteJsonFile(staged.path() / "hierarchy.json", result.hierarchy);
+  WriteJsonFile(staged.path() / "hierarchy.json", result.hierarchy,
+                OutputJsonLayout("hierarchy.json"));
   WriteJsonFile(staged.path() / "options.json", PipelineOptionsToJson(options));
-  for (const auto& [name, content] : result.files) WriteJsonFile(staged.path() / name, content);
+  for (const auto& [name, content] : result.files) {
+    WriteJsonFile(staged.path() / name, content, OutputJsonLayout(name));
+  }
   WriteRawFiles(staged.path(), result.raw_files);
   staged.Commit();
   spdlog::info("wrote {}", (staged.final_path() / "hierarchy.json").string());

@@ -226,7 +226,9 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
   }
   nlohmann::json files = nlohmann::json::array();
   for (const auto& file : in.files) {
-    writes.push_back([&dir, &file] { WriteJsonFile(dir / file.first, file.second); });
+    writes.push_back([&dir, &file] {
+      WriteJsonFile(dir / file.first, file.second, OutputJsonLayout(file.first));
+    });
     files.push_back(file.first);
   }
   for (const auto& file : in.raw_files) {
@@ -248,7 +250,9 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
     fs::create_directories(dir / "compare");
     writes.push_back([&] { WritePng(dir / "compare" / "texture-surfaces.png", in.compare_image); });
   }
-  writes.push_back([&] { WriteJsonFile(dir / "hierarchy.json", in.hierarchy); });
+  writes.push_back([&] {
+    WriteJsonFile(dir / "hierarchy.json", in.hierarchy, OutputJsonLayout("hierarchy.json"));
+  });
   writes.push_back([&] { WriteJsonFile(dir / "options.json", in.options); });
   const auto t_write = std::chrono::steady_clock::now();
   tbb::parallel_for(
@@ -292,6 +296,12 @@ void WriteScenePage(const fs::path& dir, const ScenePageInput& in) {
   };
   if (!in.compare.is_null()) data["compare"] = in.compare;
   WriteTextFile(dir / "index.html", RenderTemplate("scene.mustache", data));
+}
+
+JsonLayout OutputJsonLayout(const std::string& file_name) {
+  const bool bulk =
+      file_name == "hierarchy.json" || file_name == "links.json" || file_name == "edge_links.json";
+  return bulk ? JsonLayout::kCompact : JsonLayout::kIndented;
 }
 
 void WriteRawFiles(const fs::path& dir,

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/report_table.h"
+#include "core/io/json_file.h"
 #include "core/io/stereo_frame.h"
 #include "render/overlay/layer.h"
 
@@ -77,6 +78,10 @@ struct ScenePageInput {
 // same bytes whatever the thread count. `dir` must exist.
 void WriteScenePage(const std::filesystem::path& dir, const ScenePageInput& in);
 // Writes each (relative path, bytes) under `dir`, creating sub-folders.
+// How analyze, report and bench write a pipeline output file: hierarchy.json, links.json and
+// edge_links.json (megabytes of records) compact, the others indented.
+JsonLayout OutputJsonLayout(const std::string& file_name);
+
 void WriteRawFiles(const std::filesystem::path& dir,
                    const std::vector<std::pair<std::string, std::string>>& files);
 

@@ -5,30 +5,48 @@
 
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <thread>
 
 #include "core/common/errors.h"
 #include "core/common/timer.h"
 #include "core/common/units.h"
+#include "core/io/json_file.h"
 
 namespace ecvgrasp {
 namespace {
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json Vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json Vec(const Eigen::Vector3f& v) {
+  return {JsonFloat(v.x()), JsonFloat(v.y()), JsonFloat(v.z())};
+}
 
-nlohmann::json PrimitiveJson(const EdgePrimitive2D& p) {
-  return {{"position", {p.position.x(), p.position.y()}},
-          {"orientation", p.orientation},
-          {"phase", p.phase},
-          {"amplitude", p.amplitude},
-          {"coherence", p.coherence},
-          {"confidence", p.confidence},
-          {"length", p.length},
-          {"kind", ToString(p.kind)},
-          {"colour_left", Vec(p.colour_left)},
-          {"colour_middle", Vec(p.colour_middle)},
-          {"colour_right", Vec(p.colour_right)}};
+// The columns of one 2D primitive's row in primitives2d (tens of thousands per pair, so rows
+// of numbers rather than objects), every number at single precision.
+constexpr const char* kPrimitiveColumns[] = {
+    "u",          "v",        "orientation", "phase",   "amplitude", "coherence",
+    "confidence", "length",   "kind",        "left_r",  "left_g",    "left_b",
+    "middle_r",   "middle_g", "middle_b",    "right_r", "right_g",   "right_b"};
+
+nlohmann::json PrimitiveRows(const std::vector<EdgePrimitive2D>& primitives) {
+  nlohmann::json rows = nlohmann::json::array();
+  rows.get_ref<nlohmann::json::array_t&>().reserve(primitives.size());
+  auto f = [](double v) { return JsonFloat(static_cast<float>(v)); };
+  for (const EdgePrimitive2D& p : primitives) {
+    nlohmann::json row = nlohmann::json::array();
+    auto& r = row.get_ref<nlohmann::json::array_t&>();
+    r.reserve(std::size(kPrimitiveColumns));
+    for (double v : {p.position.x(), p.position.y(), p.orientation, p.phase, p.amplitude,
+                     p.coherence, p.confidence, p.length}) {
+      r.emplace_back(f(v));
+    }
+    r.emplace_back(static_cast<int>(p.kind));
+    for (const Eigen::Vector3f* c : {&p.colour_left, &p.colour_middle, &p.colour_right}) {
+      for (int i = 0; i < 3; ++i) r.emplace_back(JsonFloat((*c)(i)));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 }  // namespace
@@ -89,9 +107,11 @@ EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions
 }
 
 nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& r) {
-  nlohmann::json left = nlohmann::json::array(), right = nlohmann::json::array();
-  for (const auto& p : r.left) left.push_back(PrimitiveJson(p));
-  for (const auto& p : r.right) right.push_back(PrimitiveJson(p));
+  nlohmann::json kinds = nlohmann::json::array();
+  for (IntrinsicDimension d :
+       {IntrinsicDimension::kI0D, IntrinsicDimension::kI1D, IntrinsicDimension::kI2D}) {
+    kinds.push_back(ToString(d));  // indexed by the kind column
+  }
   nlohmann::json segments = nlohmann::json::array();
   for (const auto& s : r.segments) {
     segments.push_back({{"position", Vec(s.position)},
@@ -133,7 +153,11 @@ nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& r) {
                      {"normal", Vec(p.normal)},
                      {"on_table", p.on_table}});
   }
-  return {{"primitives2d", {{"left", left}, {"right", right}}},
+  return {{"primitives2d",
+           {{"columns", kPrimitiveColumns},
+            {"kinds", std::move(kinds)},
+            {"left", PrimitiveRows(r.left)},
+            {"right", PrimitiveRows(r.right)}}},
           {"segments3d", segments},
           {"contours", contours},
           {"contour_pairs", pairs}};

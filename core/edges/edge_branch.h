@@ -51,8 +51,11 @@ struct EdgeBranchResult {
 // the rig's image size; on bad options, InputError naming "stage.field".
 EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions& options);
 
-// Keys primitives2d ({"left": [...], "right": [...]}), segments3d, contours, contour_pairs;
-// 3D in the left camera frame, metres; angles in radians unless the key says _deg.
+// Keys primitives2d, segments3d, contours, contour_pairs; 3D in the left camera frame, metres;
+// angles in radians unless the key says _deg. primitives2d is {"columns": [u, v, orientation,
+// phase, amplitude, coherence, confidence, length, kind, left_r, left_g, left_b, middle_r, ...,
+// right_b], "kinds": ["i0D", "i1D", "i2D"], "left": [row, ...], "right": [row, ...]}: one row of
+// numbers per primitive in the columns' order (kind indexes "kinds"), at single precision.
 nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& result);
 
 }  // namespace ecvgrasp

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +35,16 @@ nlohmann::json ReadJsonFile(const std::filesystem::path& file, size_t max_bytes)
   }
 }
 
+double JsonFloat(float v) {
+  if (!std::isfinite(v)) return v;
+  char text[32];
+  const auto written = std::to_chars(text, text + sizeof text, v);
+  double d = v;
+  const auto read = std::from_chars(text, written.ptr, d);
+  // A decimal on the float's rounding boundary could come back as the neighbour: keep v then.
+  return read.ec == std::errc() && static_cast<float>(d) == v ? d : v;
+}
+
 void WriteTextFile(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
   out << text;
@@ -40,8 +52,10 @@ void WriteTextFile(const std::filesystem::path& file, const std::string& text) {
   if (!out) throw WorkError(fmt::format("{}: cannot write file", file.string()));
 }
 
-void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& j) {
-  WriteTextFile(file, j.dump(1) + "\n");
+void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& j, JsonLayout layout) {
+  std::string text = j.dump(layout == JsonLayout::kCompact ? -1 : 1);
+  text.push_back('\n');
+  WriteTextFile(file, text);
 }
 
 }  // namespace ecvgrasp

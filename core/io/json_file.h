@@ -16,9 +16,19 @@ inline constexpr size_t kMaxJsonFileBytes = size_t{256} << 20;
 nlohmann::json ReadJsonFile(const std::filesystem::path& file,
                             size_t max_bytes = kMaxJsonFileBytes);
 
-// Writes JSON with 1-space indentation and a trailing newline; numbers are written by
-// nlohmann's shortest round-trip form, so equal inputs give byte-identical files.
-void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& j);
+// kIndented: 1-space indentation, for the small files people read (options, grasps, summaries);
+// kCompact: no whitespace at all, for the megabytes of records (hierarchy.json, links.json).
+enum class JsonLayout { kIndented, kCompact };
+
+// Writes JSON in `layout` with a trailing newline; numbers are written by nlohmann's shortest
+// round-trip form, so equal inputs give byte-identical files.
+void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& j,
+                   JsonLayout layout = JsonLayout::kIndented);
+
+// A float quantity for a JSON file: the double nearest its shortest decimal form, so the file
+// says 0.5233927 instead of the float's binary expansion 0.5233926773071289 (nlohmann writes
+// doubles) and a reader gets the same float back.
+double JsonFloat(float v);
 
 // Writes text; throws WorkError on failure.
 void WriteTextFile(const std::filesystem::path& file, const std::string& text);

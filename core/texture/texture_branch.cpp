@@ -1,16 +1,26 @@
 // SPDX-License-Identifier: MIT
 #include "core/texture/texture_branch.h"
 
+#include <type_traits>
+
 #include "core/common/timer.h"
+#include "core/io/json_file.h"
 
 namespace ecvgrasp {
 
 namespace {
 
+// Float vectors (colours) at their shortest decimal form (JsonFloat), doubles as they are.
 template <class Vec>
 nlohmann::json Arr(const Vec& v) {
   nlohmann::json a = nlohmann::json::array();
-  for (int i = 0; i < v.size(); ++i) a.push_back(v(i));
+  for (int i = 0; i < v.size(); ++i) {
+    if constexpr (std::is_same_v<typename Vec::Scalar, float>) {
+      a.push_back(JsonFloat(v(i)));
+    } else {
+      a.push_back(v(i));
+    }
+  }
   return a;
 }
 

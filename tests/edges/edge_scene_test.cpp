@@ -241,6 +241,22 @@ TEST_F(EdgeScene, HierarchyJsonHasTheFourKeys) {
   ASSERT_TRUE(j.contains("primitives2d"));
   EXPECT_EQ(j["primitives2d"]["left"].size(), result_->left.size());
   EXPECT_EQ(j["primitives2d"]["right"].size(), result_->right.size());
+  // One row of numbers per primitive in the order of "columns", at single precision.
+  const auto& columns = j["primitives2d"]["columns"];
+  ASSERT_EQ(columns.size(), 18u);
+  EXPECT_EQ(columns[0], "u");
+  EXPECT_EQ(columns[8], "kind");
+  EXPECT_EQ(columns[17], "right_b");
+  ASSERT_FALSE(result_->right.empty());
+  const EdgePrimitive2D& p = result_->right.back();
+  const auto& row = j["primitives2d"]["right"].back();
+  ASSERT_EQ(row.size(), columns.size());
+  EXPECT_EQ(row[0].get<float>(), static_cast<float>(p.position.x()));
+  EXPECT_EQ(row[1].get<float>(), static_cast<float>(p.position.y()));
+  EXPECT_EQ(row[2].get<float>(), static_cast<float>(p.orientation));
+  EXPECT_EQ(j["primitives2d"]["kinds"][row[8].get<int>()], ToString(p.kind));
+  EXPECT_EQ(row[12].get<float>(), p.colour_middle.x());
+  EXPECT_EQ(row[17].get<float>(), p.colour_right.z());
   EXPECT_EQ(j["segments3d"].size(), result_->segments.size());
   EXPECT_EQ(j["contours"].size(), result_->contours.size());
   EXPECT_EQ(j["contour_pairs"].size(), result_->contour_pairs.size());

@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <opencv2/core.hpp>
+#include <random>
 
 #include "core/common/errors.h"
 #include "core/geometry/pose.h"
@@ -325,6 +329,34 @@ TEST(Json, MalformedFileGivesItsLine) {
   EXPECT_NE(e.find("line 3"), std::string::npos) << e;
   EXPECT_NE(ErrorOf([&] { ReadJsonFile(dir / "missing.json"); }).find("missing.json"),
             std::string::npos);
+}
+
+// A float is written as its shortest decimal and read back as the same float, for every float
+// of a fixed-seed sample spanning the exponents; the compact layout has no whitespace.
+TEST(Json, FloatsAreShortAndReadBackExactlyCompactHasNoWhitespace) {
+  EXPECT_EQ(nlohmann::json(JsonFloat(0.1f)).dump(), "0.1");
+  EXPECT_EQ(nlohmann::json(JsonFloat(0.5233926773071289f)).dump(), "0.5233927");
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<std::uint32_t> bits;
+  int finite = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint32_t b = bits(rng);
+    float f;
+    std::memcpy(&f, &b, sizeof f);
+    if (!std::isfinite(f)) continue;
+    ++finite;
+    const double written = JsonFloat(f);
+    const double read = nlohmann::json::parse(nlohmann::json(written).dump()).get<double>();
+    ASSERT_EQ(static_cast<float>(read), f) << b;
+  }
+  EXPECT_GT(finite, 190000);
+  const fs::path dir = testing::ScratchDir();
+  const nlohmann::json j = {{"a", {1, 2.5, "x y"}}, {"b", {{"c", nullptr}}}};
+  WriteJsonFile(dir / "c.json", j, JsonLayout::kCompact);
+  EXPECT_EQ(testing::Slurp(dir / "c.json"), "{\"a\":[1,2.5,\"x y\"],\"b\":{\"c\":null}}\n");
+  WriteJsonFile(dir / "i.json", j);
+  EXPECT_EQ(ReadJsonFile(dir / "i.json"), j);
+  EXPECT_NE(testing::Slurp(dir / "i.json").find("\n \"a\": [\n"), std::string::npos);
 }
 
 TEST(StagedOutput, NothingIsLeftWithoutCommitAndForeignFoldersAreKept) {
