@@ -191,26 +191,29 @@ float Bilinear(const cv::Mat& m, double x, double y) {
   return (1 - fy) * ((1 - fx) * ra[xa] + fx * ra[xb]) + fy * ((1 - fx) * rb[xa] + fx * rb[xb]);
 }
 
-Eigen::Vector3f BilinearRgb(const cv::Mat& m, double x, double y) {
+// Linear RGB, bilinear between the four pixels of an 8-bit sRGB BGR image, each converted
+// through `lut` (SrgbByteToLinearTable): the values of LinearRgbFromBgr(bgr) at those pixels,
+// without converting the whole image for a few samples per primitive.
+Eigen::Vector3f BilinearRgb(const cv::Mat& bgr, const float* lut, double x, double y) {
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  const int xa = std::clamp(x0, 0, m.cols - 1), xb = std::clamp(x0 + 1, 0, m.cols - 1);
-  const int ya = std::clamp(y0, 0, m.rows - 1), yb = std::clamp(y0 + 1, 0, m.rows - 1);
+  const int xa = std::clamp(x0, 0, bgr.cols - 1), xb = std::clamp(x0 + 1, 0, bgr.cols - 1);
+  const int ya = std::clamp(y0, 0, bgr.rows - 1), yb = std::clamp(y0 + 1, 0, bgr.rows - 1);
   const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
   auto at = [&](int r, int c) {
-    const cv::Vec3f v = m.at<cv::Vec3f>(r, c);
-    return Eigen::Vector3f(v[0], v[1], v[2]);
+    const cv::Vec3b v = bgr.at<cv::Vec3b>(r, c);
+    return Eigen::Vector3f(lut[v[2]], lut[v[1]], lut[v[0]]);
   };
   return (1 - fy) * ((1 - fx) * at(ya, xa) + fx * at(ya, xb)) +
          fy * ((1 - fx) * at(yb, xa) + fx * at(yb, xb));
 }
 
 // Mean colour of three samples along the edge tangent around `centre`.
-Eigen::Vector3f SampleColour(const cv::Mat& rgb, const Eigen::Vector2d& centre,
+Eigen::Vector3f SampleColour(const cv::Mat& bgr, const float* lut, const Eigen::Vector2d& centre,
                              const Eigen::Vector2d& tangent) {
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   for (int k = -1; k <= 1; ++k) {
     const Eigen::Vector2d p = centre + k * tangent;
-    sum += BilinearRgb(rgb, p.x(), p.y());
+    sum += BilinearRgb(bgr, lut, p.x(), p.y());
   }
   return sum / 3.0f;
 }
@@ -370,16 +373,19 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
 
   // Spectra of (even + i odd_x) and of odd_y: even = G F, odd_j = i (u_j / |u|) G F, so
   // even + i odd_x has spectrum G F - (u / |u|) G F, and odd_y (a real signal) i (v / |u|) G F.
-  cv::Mat spec_a(h, w, CV_32FC2), spec_b(h, w, CV_32FC2);
+  // The first replaces F in place (each element is read before it is written): one spectrum
+  // fewer of fresh memory per image (the page faults are a good part of this stage's time).
+  cv::Mat& spec_a = spectrum;
+  cv::Mat spec_b(h, w, CV_32FC2);
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
-      const cv::Vec2f* f = spectrum.ptr<cv::Vec2f>(y);
+      cv::Vec2f* f = spectrum.ptr<cv::Vec2f>(y);
       const cv::Vec3f* g = bank->ptr<cv::Vec3f>(y);
-      cv::Vec2f* a = spec_a.ptr<cv::Vec2f>(y);
       cv::Vec2f* b = spec_b.ptr<cv::Vec2f>(y);
       for (int x = 0; x < w; ++x) {
-        a[x] = f[x] * (g[x][0] - g[x][1]);
-        b[x] = cv::Vec2f(-f[x][1], f[x][0]) * g[x][2];
+        const cv::Vec2f fx = f[x];
+        b[x] = cv::Vec2f(-fx[1], fx[0]) * g[x][2];
+        f[x] = fx * (g[x][0] - g[x][1]);
       }
     }
   });
@@ -422,28 +428,30 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
   cv::GaussianBlur(ox2, jxx, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
   cv::GaussianBlur(oy2, jyy, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
   cv::GaussianBlur(oxy, jxy, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
-  m.normal_x.create(grey.size(), CV_32F);
-  m.normal_y.create(grey.size(), CV_32F);
-  m.coherence.create(grey.size(), CV_32F);
-  for (int y = 0; y < grey.rows; ++y) {
-    const float* pxx = jxx.ptr<float>(y);
-    const float* pyy = jyy.ptr<float>(y);
-    const float* pxy = jxy.ptr<float>(y);
-    float* pnx = m.normal_x.ptr<float>(y);
-    float* pny = m.normal_y.ptr<float>(y);
-    float* pc = m.coherence.ptr<float>(y);
-    for (int x = 0; x < grey.cols; ++x) {
-      const float d = pxx[x] - pyy[x];
-      const float s = pxx[x] + pyy[x];
-      const float root = std::sqrt(d * d + 4 * pxy[x] * pxy[x]);
-      pc[x] = s > 1e-12f ? root / s : 0.0f;
-      // Dominant eigenvector (the normal) at angle theta, with (cos 2theta, sin 2theta) =
-      // (d, 2 jxy) / root: half-angle formulas instead of atan2 and sincos per pixel.
-      const float c2 = root > 1e-20f ? d / root : 1.0f;
-      pnx[x] = std::sqrt(std::max(0.0f, 0.5f * (1 + c2)));
-      pny[x] = std::copysign(std::sqrt(std::max(0.0f, 0.5f * (1 - c2))), pxy[x]);
+  // Normal and coherence per pixel, written over the tensor they are computed from (each
+  // pixel's three values are read before its three results are written), rows in parallel.
+  cv::parallel_for_(cv::Range(0, grey.rows), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      float* pxx = jxx.ptr<float>(y);
+      float* pyy = jyy.ptr<float>(y);
+      float* pxy = jxy.ptr<float>(y);
+      for (int x = 0; x < grey.cols; ++x) {
+        const float xx = pxx[x], yy = pyy[x], xy = pxy[x];
+        const float d = xx - yy;
+        const float s = xx + yy;
+        const float root = std::sqrt(d * d + 4 * xy * xy);
+        // Dominant eigenvector (the normal) at angle theta, with (cos 2theta, sin 2theta) =
+        // (d, 2 jxy) / root: half-angle formulas instead of atan2 and sincos per pixel.
+        const float c2 = root > 1e-20f ? d / root : 1.0f;
+        pxx[x] = std::sqrt(std::max(0.0f, 0.5f * (1 + c2)));                     // normal x
+        pyy[x] = std::copysign(std::sqrt(std::max(0.0f, 0.5f * (1 - c2))), xy);  // normal y
+        pxy[x] = s > 1e-12f ? root / s : 0.0f;                                   // coherence
+      }
     }
-  }
+  });
+  m.normal_x = jxx;
+  m.normal_y = jyy;
+  m.coherence = jxy;
   return m;
 }
 
@@ -604,7 +612,7 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
   std::vector<Taken> grid(static_cast<size_t>(gw) * gh, Taken{kEmpty, kEmpty, 0, 0});
   const float spacing2 = static_cast<float>(spacing * spacing);
   const float parallel_offset = static_cast<float>(options.parallel_offset * scale);
-  const cv::Mat rgb = LinearRgbFromBgr(bgr);
+  const float* lut = SrgbByteToLinearTable();
   std::vector<EdgePrimitive2D> out;
   for (const Candidate& c : candidates) {
     const IntrinsicDimension kind = c.i1d ? IntrinsicDimension::kI1D : IntrinsicDimension::kI2D;
@@ -644,9 +652,9 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
     p.confidence = std::min(1.0, p.amplitude / options.full_confidence_amplitude) *
                    std::clamp(p.coherence, 0.0, 1.0);
     const Eigen::Vector2d t = p.Tangent(), n = p.Normal();
-    p.colour_left = SampleColour(rgb, p.position - offset * n, t);
-    p.colour_middle = SampleColour(rgb, p.position, t);
-    p.colour_right = SampleColour(rgb, p.position + offset * n, t);
+    p.colour_left = SampleColour(bgr, lut, p.position - offset * n, t);
+    p.colour_middle = SampleColour(bgr, lut, p.position, t);
+    p.colour_right = SampleColour(bgr, lut, p.position + offset * n, t);
     out.push_back(p);
   }
   return out;
