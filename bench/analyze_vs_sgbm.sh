@@ -9,13 +9,16 @@
 #
 #   bench/analyze_vs_sgbm.sh [BUILD_DIR] [PAIR_DIR]     (RUNS=7 by default; env RUNS=N)
 #
+# ECVGRASP=path times another ecvgrasp binary (an older build, for a before/after figure) against
+# BUILD_DIR's sgbm_to_ply.
+#
 # PAIR_DIR holds left.png, right.png, calib.yml (what `ecvgrasp render` writes); without it the
 # demo scene double_apart (the one edges_bench and texture_bench use) is rendered first.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$(cd "${1:-$here/build}" && pwd)"
 runs="${RUNS:-7}"
-ecvgrasp="$build/app/ecvgrasp"
+ecvgrasp="${ECVGRASP:-$build/app/ecvgrasp}"
 reference="$build/bench/sgbm_to_ply"
 for exe in "$ecvgrasp" "$reference" /usr/bin/time; do
   [[ -x "$exe" ]] || { echo "analyze_vs_sgbm: $exe missing (build first)" >&2; exit 2; }
