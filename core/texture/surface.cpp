@@ -24,6 +24,7 @@ void SurfaceOptions::Check() const {
   }
   if (!(max_plane_distance_spacings > 0)) fail("max_plane_distance_spacings", "must be > 0");
   if (!(max_step_spacings > 0)) fail("max_step_spacings", "must be > 0");
+  if (!(noise_sigmas >= 0 && std::isfinite(noise_sigmas))) fail("noise_sigmas", "must be >= 0");
   if (!(corner_angle_deg > 0 && corner_angle_deg <= 180)) {
     fail("corner_angle_deg", "must be in (0, 180] deg");
   }
@@ -71,25 +72,37 @@ std::vector<std::pair<SurflingId, SurflingId>> NeighbouringSurflings(
 SurflingLinkTest TestSurflingLink(const Surfling& a, const Surfling& b, const HexGrid& grid,
                                   const StereoRig& rig, const SurfaceOptions& o,
                                   SurflingLinkMeasure* measure) {
-  const double dot = a.normal.dot(b.normal);
   const double spacing_a = GridSpacingAt(grid, rig, a.centre.z());
   const double spacing_b = GridSpacingAt(grid, rig, b.centre.z());
-  const double dist_a = std::abs(a.normal.dot(b.centre - a.centre));
-  const double dist_b = std::abs(b.normal.dot(a.centre - b.centre));
+  const Eigen::Vector3d d = b.centre - a.centre;
+  const double dist_a = std::abs(a.normal.dot(d));
+  const double dist_b = std::abs(b.normal.dot(d));
   const Eigen::Vector3d mid = 0.5 * (a.centre + b.centre);
   const double spacing_mid = GridSpacingAt(grid, rig, mid.z());
   const double step = std::abs(a.normal.dot(mid - a.centre) - b.normal.dot(mid - b.centre));
+  const double angle = std::acos(std::clamp(a.normal.dot(b.normal), -1.0, 1.0));
+  // The pair's own noise: centres along their normals, normals tilting over the lever arm.
+  const double k = o.noise_sigmas;
+  const double centre_var = a.centre_sigma * a.centre_sigma + b.centre_sigma * b.centre_sigma;
+  // The lever of a normal's tilt: the centres' distance along the planes, not across them.
+  const Eigen::Vector3d n_mean = (a.normal + b.normal).normalized();
+  const double lever2 = (d - n_mean.dot(d) * n_mean).squaredNorm();
+  const double na2 = a.normal_sigma * a.normal_sigma, nb2 = b.normal_sigma * b.normal_sigma;
+  const double angle_deg = BeyondNoise(angle, k * std::sqrt(na2 + nb2)) * kRadToDeg;
+  const double plane_a = BeyondNoise(dist_a, k * std::sqrt(centre_var + lever2 * na2)) / spacing_a;
+  const double plane_b = BeyondNoise(dist_b, k * std::sqrt(centre_var + lever2 * nb2)) / spacing_b;
+  const double step_s =
+      BeyondNoise(step, k * std::sqrt(centre_var + 0.25 * lever2 * (na2 + nb2))) / spacing_mid;
   if (measure) {
-    measure->angle_deg = std::acos(std::clamp(dot, -1.0, 1.0)) * kRadToDeg;
-    measure->plane_distance_spacings = std::max(dist_a / spacing_a, dist_b / spacing_b);
-    measure->step_spacings = step / spacing_mid;
+    measure->angle_deg = angle_deg;
+    measure->plane_distance_spacings = std::max(plane_a, plane_b);
+    measure->step_spacings = step_s;
   }
-  if (dot < std::cos(o.max_normal_angle_deg * kDegToRad)) return SurflingLinkTest::kNormalAngle;
-  if (dist_a > o.max_plane_distance_spacings * spacing_a ||
-      dist_b > o.max_plane_distance_spacings * spacing_b) {
+  if (angle_deg > o.max_normal_angle_deg) return SurflingLinkTest::kNormalAngle;
+  if (plane_a > o.max_plane_distance_spacings || plane_b > o.max_plane_distance_spacings) {
     return SurflingLinkTest::kPlaneDistance;
   }
-  if (step > o.max_step_spacings * spacing_mid) return SurflingLinkTest::kStep;
+  if (step_s > o.max_step_spacings) return SurflingLinkTest::kStep;
   return SurflingLinkTest::kPass;
 }
 

@@ -27,6 +27,12 @@ struct SurfaceOptions {
   // do.
   double max_step_spacings = 0.25;
   double corner_angle_deg = 40.0;  // deg: boundary direction turn that marks a corner
+  // Each link test allows, on top of its threshold, this many standard deviations of the two
+  // surflings' own noise (centre_sigma, normal_sigma), in quadrature, as texlets'
+  // link_noise_sigmas does (issue 11). 0 = the thresholds alone, the default: on the scale
+  // suite 2 makes the 2.5 m board one surface (94.6% of its texlets) and the table at 2 m, but
+  // also joins box faces with the table at 640x480 (surfaces straddling a fold).
+  double noise_sigmas = 0.0;
 
   template <class V>
   void Visit(V&& v) {
@@ -37,6 +43,9 @@ struct SurfaceOptions {
     v("max_step_spacings", max_step_spacings,
       "grid spacings: max offset between linked surflings' planes where they meet; in (0, inf)");
     v("corner_angle_deg", corner_angle_deg, "deg: boundary turn that marks a corner; in (0, 180]");
+    v("noise_sigmas", noise_sigmas,
+      "sigmas: the surflings' own position and normal noise allowed on top of each link "
+      "threshold, in quadrature (0 = off); in [0, inf)");
   }
   void Check() const;  // throws InputError("--set", "surfaces.<field>", ...)
 };
@@ -63,7 +72,9 @@ std::ostream& operator<<(std::ostream& os, const Surface& s);
 std::vector<std::pair<SurflingId, SurflingId>> NeighbouringSurflings(
     const std::vector<Texlet>& texlets);
 
-// What a link between two neighbouring surflings is decided on, in the options' units.
+// What a link between two neighbouring surflings is decided on, in the options' units; each is
+// what exceeds the pair's noise allowance (noise_sigmas, removed in quadrature: BeyondNoise),
+// so a link is cut exactly when a measure is above its option.
 struct SurflingLinkMeasure {
   double angle_deg = 0;  // between the normals
   // The larger of each centre's distance to the other's plane, in grid spacings at that centre.

@@ -39,9 +39,9 @@ bool Surfling::operator==(const Surfling& o) const {
   return id == o.id && texlets == o.texlets && pool == o.pool && centre == o.centre &&
          normal == o.normal && major_axis == o.major_axis && length == o.length &&
          width == o.width && colour == o.colour && confidence == o.confidence &&
-         surface == o.surface && boundary == o.boundary &&
-         boundary_direction == o.boundary_direction && boundary_point == o.boundary_point &&
-         corner == o.corner && on_table == o.on_table;
+         centre_sigma == o.centre_sigma && normal_sigma == o.normal_sigma && surface == o.surface &&
+         boundary == o.boundary && boundary_direction == o.boundary_direction &&
+         boundary_point == o.boundary_point && corner == o.corner && on_table == o.on_table;
 }
 
 std::ostream& operator<<(std::ostream& os, const Surfling& s) {
@@ -237,6 +237,21 @@ Surfling FitSurfling(const std::vector<Texlet>& texlets, const std::vector<int>&
   s.width = hi_b - lo_b + spacing;
   s.colour = (colour / n).cast<float>();
   s.confidence = confidence / n;
+  // Uncertainty: the texlets' depth noise (along the line of sight, taken as across the plane),
+  // or the fit's residual when that is larger, averaged down over the members; the normal of a
+  // spread set from the plane fit's lever arms, else the mean of the texlets' normals.
+  double depth_var = 0, normal_var = 0;
+  for (int i : members) {
+    depth_var += texlets[i].depth_sigma * texlets[i].depth_sigma;
+    normal_var += texlets[i].normal_sigma * texlets[i].normal_sigma;
+  }
+  depth_var /= n;
+  normal_var /= n;
+  if (fit.valid && n > 3) depth_var = std::max(depth_var, fit.eigenvalues(0) * n / (n - 3));
+  s.centre_sigma = std::sqrt(depth_var / n);
+  s.normal_sigma =
+      spread ? std::sqrt(depth_var / n * (1 / fit.eigenvalues(1) + 1 / fit.eigenvalues(2)))
+             : std::sqrt(normal_var / n);
   return s;
 }
 

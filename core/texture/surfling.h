@@ -56,6 +56,11 @@ struct Surfling {
   double width = 0;   // m, extent along the minor axis (same)
   Eigen::Vector3f colour = Eigen::Vector3f::Zero();  // linear RGB, mean of the texlets
   double confidence = 0;                             // mean texlet confidence
+  // Standard deviations propagated from the member texlets' depth_sigma and normal_sigma (and
+  // at least the fit's own residual): of the centre along the normal (m) and of the normal's
+  // direction (rad).
+  double centre_sigma = 0;
+  double normal_sigma = 0;
   // Set by BuildSurfaces.
   SurfaceId surface;
   bool boundary = false;  // some texlet lacks a same-surface grid neighbour

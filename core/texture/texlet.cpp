@@ -24,6 +24,13 @@ void Fail(const char* field, const std::string& what) {
 bool InUnit(double x) { return x >= 0 && x <= 1; }
 
 const double kInvSqrt3 = 1.0 / std::sqrt(3.0);
+// Pixels whose SGBM disparities share most of their matching window (the default 5 x 5 block).
+// Pixels of a cell whose SGBM disparities count as one sample: neighbours share most of their
+// matching window and aggregation paths. 5 makes the predicted normal noise match the measured
+// one on the scale suite at 0.6 m (8 deg median at 640x480); the disparity_sigma floor makes it
+// grow with distance as measured (48 deg at 3 m), where SGBM's smoothing hides the noise from
+// the residuals.
+constexpr double kCorrelatedPixels = 5;
 
 }  // namespace
 
@@ -40,6 +47,12 @@ void TexletOptions::Check() const {
   if (!(link_max_angle_deg > 0 && link_max_angle_deg <= 180)) {
     Fail("link_max_angle_deg", "must be in (0, 180] deg");
   }
+  if (!(disparity_sigma >= 0 && std::isfinite(disparity_sigma))) {
+    Fail("disparity_sigma", fmt::format("must be >= 0 px, got {}", disparity_sigma));
+  }
+  if (!(link_noise_sigmas >= 0 && std::isfinite(link_noise_sigmas))) {
+    Fail("link_noise_sigmas", fmt::format("must be >= 0, got {}", link_noise_sigmas));
+  }
 }
 
 bool Texlet::operator==(const Texlet& o) const {
@@ -47,6 +60,7 @@ bool Texlet::operator==(const Texlet& o) const {
          cell_centre == o.cell_centre && pixel == o.pixel && colour == o.colour &&
          disparity == o.disparity && valid_fraction == o.valid_fraction && position == o.position &&
          normal == o.normal && confidence == o.confidence && plane_rms == o.plane_rms &&
+         depth_sigma == o.depth_sigma && normal_sigma == o.normal_sigma &&
          grid_neighbours == o.grid_neighbours && neighbours == o.neighbours &&
          surfling == o.surfling && on_table == o.on_table;
 }
@@ -124,6 +138,10 @@ double GridSpacingAt(const HexGrid& grid, const StereoRig& rig, double z) {
   return grid.col_pitch * z / rig.camera.fx;
 }
 
+double BeyondNoise(double x, double noise) {
+  return std::sqrt(std::max(0.0, x * x - noise * noise));
+}
+
 TexletLinkTest TestTexletLink(const Texlet& t, const Texlet& o, const HexGrid& grid,
                               const StereoRig& rig, const TexletOptions& options,
                               TexletLinkMeasure* measure) {
@@ -131,17 +149,37 @@ TexletLinkTest TestTexletLink(const Texlet& t, const Texlet& o, const HexGrid& g
   const double spacing = GridSpacingAt(grid, rig, mid.z());
   const double dist = (t.position - o.position).norm();
   const double step = std::abs(t.normal.dot(mid - t.position) - o.normal.dot(mid - o.position));
-  const double dot = t.normal.dot(o.normal);
+  const double angle = std::acos(std::clamp(t.normal.dot(o.normal), -1.0, 1.0));
+  // The pair's own noise: depth noise moves the centres (distance, step), normal noise tilts
+  // the planes (angle, and the step over half the distance between them).
+  const double k = options.link_noise_sigmas;
+  // The lever of a normal's tilt: the centres' distance along the planes, not across them.
+  const Eigen::Vector3d n_mean = (t.normal + o.normal).normalized();
+  const Eigen::Vector3d along =
+      (o.position - t.position) - n_mean.dot(o.position - t.position) * n_mean;
+  const double in_plane = along.norm();
+  const double depth_var = t.depth_sigma * t.depth_sigma + o.depth_sigma * o.depth_sigma;
+  const double normal_var = t.normal_sigma * t.normal_sigma + o.normal_sigma * o.normal_sigma;
+  const double dist_s = BeyondNoise(dist, k * std::sqrt(depth_var)) / spacing;
+  // The angle's allowance is at most link_max_angle_deg itself (a limit of at most 1.41 times
+  // it): a texlet's normal says little at 3 m, but a box's 90 deg fold must stay cut, else a
+  // side joins the table along its bottom edge (lying_box face 5 at 1280x960).
+  const double angle_deg = BeyondNoise(angle, std::min(k * std::sqrt(normal_var),
+                                                       options.link_max_angle_deg * kDegToRad)) *
+                           kRadToDeg;
+  const double step_s =
+      BeyondNoise(step, k * std::sqrt(depth_var + 0.25 * in_plane * in_plane * normal_var)) /
+      spacing;
   if (measure) {
-    measure->distance_spacings = dist / spacing;
-    measure->angle_deg = std::acos(std::clamp(dot, -1.0, 1.0)) * kRadToDeg;
-    measure->step_spacings = step / spacing;
+    measure->distance_spacings = dist_s;
+    measure->angle_deg = angle_deg;
+    measure->step_spacings = step_s;
   }
-  if (dist > options.link_max_spacings * spacing) return TexletLinkTest::kDistance;
-  if (options.link_use_orientation && dot < std::cos(options.link_max_angle_deg * kDegToRad)) {
+  if (dist_s > options.link_max_spacings) return TexletLinkTest::kDistance;
+  if (options.link_use_orientation && angle_deg > options.link_max_angle_deg) {
     return TexletLinkTest::kNormalAngle;
   }
-  if (step > options.link_max_step_spacings * spacing) return TexletLinkTest::kStep;
+  if (step_s > options.link_max_step_spacings) return TexletLinkTest::kStep;
   return TexletLinkTest::kPass;
 }
 
@@ -151,6 +189,7 @@ namespace {
 struct DisparityPlane {
   double a = 0, b = 0, k = 0;
   double u0 = 0, v0 = 0;
+  Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();  // A^T A of the fit, rows (du, dv, 1)
   bool ok = false;
   double At(double u, double v) const { return a * (u - u0) + b * (v - v0) + k; }
 };
@@ -182,6 +221,7 @@ DisparityPlane FitDisparityPlane(const std::vector<CellPixel>& px, const std::ve
   p.a = x(0);
   p.b = x(1);
   p.k = x(2);
+  p.normal_matrix = ata;
   p.ok = true;
   return p;
 }
@@ -296,6 +336,24 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     t.normal = normal;
     t.confidence = valid_fraction * inlier_fraction;
     t.plane_rms = std::sqrt(ss / inliers);
+    // The plane's covariance: residual variance (at least disparity_sigma^2) times (A^T A)^-1,
+    // times the pixels counted as one sample (kCorrelatedPixels, capped at the inliers).
+    const double sigma2 =
+        std::max(ss / std::max(1, inliers - 3), options.disparity_sigma * options.disparity_sigma) *
+        std::min<double>(inliers, kCorrelatedPixels);
+    const Eigen::Matrix3d cov = sigma2 * plane.normal_matrix.inverse();
+    const Eigen::Vector3d at(centroid.x() - centre.x(), centroid.y() - centre.y(), 1.0);
+    t.depth_sigma =
+        t.position.z() * std::sqrt(std::max(0.0, at.dot(cov * at))) / (d_at + rig.doffs);
+    // normal ~ v = (a, b fy / fx, c0 / fx), c0 = a (cx - u0) + b (cy - v0) + k + doffs.
+    Eigen::Matrix3d jac;
+    jac << 1, 0, 0, 0, cam.fy / cam.fx, 0, (cam.cx - centre.x()) / cam.fx,
+        (cam.cy - centre.y()) / cam.fx, 1 / cam.fx;
+    const Eigen::Vector3d v(plane.a, plane.b * cam.fy / cam.fx, c0 / cam.fx);
+    const Eigen::Matrix3d across =
+        Eigen::Matrix3d::Identity() - v.normalized() * v.normalized().transpose();
+    const double tilt_var = (across * jac * cov * jac.transpose() * across).trace();
+    t.normal_sigma = std::sqrt(std::max(0.0, tilt_var)) / v.norm();
     out = std::move(t);
     return true;
   };

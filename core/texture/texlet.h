@@ -32,6 +32,17 @@ struct TexletOptions {
   // Offset between the two texlets' planes where they meet (the midpoint of the centres), in
   // grid spacings: a curved surface has none, two parallel faces a few mm apart do.
   double link_max_step_spacings = 0.25;
+  // Each link test allows, on top of its threshold, this many standard deviations of the two
+  // texlets' own noise (depth_sigma, normal_sigma), added in quadrature: a link is cut when
+  // the measure exceeds sqrt(threshold^2 + (link_noise_sigmas * sigma)^2); the angle's
+  // allowance is at most link_max_angle_deg (box folds stay cut). Depth noise grows as
+  // Z^2 sigma_d / (f B) and normal noise as Z / B over smaller cells, so fixed thresholds that
+  // fit 0.6 m at 1280x960 cut every link at 3 m or at 640x480 (issue 11). 0 = the thresholds
+  // alone.
+  double link_noise_sigmas = 3.0;
+  // px: the least disparity noise per pixel a cell's fit assumes (its residuals can be smaller
+  // where SGBM's smoothing flattens weak texture); sets depth_sigma and normal_sigma.
+  double disparity_sigma = 0.1;
 
   template <class V>
   void Visit(V&& v) {
@@ -50,6 +61,11 @@ struct TexletOptions {
       "deg: max normal change across a link; in (0, 180]");
     v("link_max_step_spacings", link_max_step_spacings,
       "grid spacings: max offset of the two planes where a link meets; in (0, inf)");
+    v("link_noise_sigmas", link_noise_sigmas,
+      "sigmas: the texlets' own depth and normal noise allowed on top of each link threshold, "
+      "in quadrature (0 = off); in [0, inf)");
+    v("disparity_sigma", disparity_sigma,
+      "px: least disparity noise per pixel assumed in a cell's plane fit; in [0, inf)");
   }
   void Check() const;  // throws InputError("--set", "texlets.<field>", ...)
 };
@@ -70,6 +86,11 @@ struct Texlet {
   Eigen::Vector3d normal = -Eigen::Vector3d::UnitZ();  // unit, towards the camera
   double confidence = 0;  // [0,1]: valid fraction x plane inlier fraction
   double plane_rms = 0;   // px: RMS disparity residual of the inliers to the cell plane
+  // Standard deviations from the cell plane's fit (its residuals, at least
+  // TexletOptions::disparity_sigma, neighbouring pixels counted as correlated): of the depth of
+  // `position` (m, Z^2 sigma_d / (f B)) and of the normal's direction (rad).
+  double depth_sigma = 0;
+  double normal_sigma = 0;
   // Grid neighbours that are texlets too, per direction (invalid id where none).
   std::array<TexletId, kHexDirections> grid_neighbours{};
   // The grid neighbours that stay close (and similarly oriented) in 3D, ascending ids.
@@ -104,11 +125,19 @@ struct HexGrid {
 double GridSpacingAt(const HexGrid& grid, const StereoRig& rig, double z);
 
 // What a 3D link between two grid-neighbouring texlets is decided on, in the options' units.
+// Each is what exceeds the two texlets' noise allowance (link_noise_sigmas standard deviations,
+// removed in quadrature: sqrt(max(0, x^2 - (k sigma)^2))), so a link is cut exactly when a
+// measure is above its option.
 struct TexletLinkMeasure {
   double distance_spacings = 0;  // centre distance / grid spacing at their mean depth
   double angle_deg = 0;          // between the normals
   double step_spacings = 0;      // plane offset where they meet / grid spacing there
 };
+// What of a measured x (>= 0) exceeds a noise allowance, both in the same unit:
+// sqrt(max(0, x^2 - noise^2)). x beyond it exceeds a threshold T exactly when
+// x > sqrt(T^2 + noise^2).
+double BeyondNoise(double x, double noise);
+
 // The tests in the order they are applied; a link is cut by the first that fails.
 enum class TexletLinkTest { kPass, kDistance, kNormalAngle, kStep };
 // Measures the pair and applies link_max_spacings, link_max_angle_deg (when
