@@ -42,6 +42,9 @@ void TexletOptions::Check() const {
   if (!InUnit(min_cell_fraction)) Fail("min_cell_fraction", "must be in [0, 1]");
   if (!(inlier_tolerance > 0)) Fail("inlier_tolerance", "must be > 0 px");
   if (!InUnit(min_inlier_fraction)) Fail("min_inlier_fraction", "must be in [0, 1]");
+  if (!(normal_support >= 1 && normal_support <= 4)) {
+    Fail("normal_support", fmt::format("must be in [1, 4] cell radii, got {}", normal_support));
+  }
   if (!(link_max_spacings > 0)) Fail("link_max_spacings", "must be > 0");
   if (!(link_max_step_spacings > 0)) Fail("link_max_step_spacings", "must be > 0");
   if (!(link_max_angle_deg > 0 && link_max_angle_deg <= 180)) {
@@ -328,6 +331,36 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     t.position = rig.Triangulate(centroid.x(), centroid.y(), d_at);
     // d + doffs = a (u - cx) + b (v - cy) + c0 on the 3D plane n.x + e = 0 gives
     // n ~ (a, b fy / fx, c0 / fx).
+    if (options.normal_support > 1) {
+      // The normal's plane: the cell's plane refitted to every valid pixel within reach that
+      // lies on it (the cell's own inliers among them); the position stays the cell's.
+      const double reach = options.normal_support * grid.radius;
+      px.clear();
+      const int w0 = std::max(0, static_cast<int>(std::floor(centre.x() - reach)));
+      const int w1 = std::min(left_bgr.cols - 1, static_cast<int>(std::ceil(centre.x() + reach)));
+      const int h0 = std::max(0, static_cast<int>(std::floor(centre.y() - reach)));
+      const int h1 = std::min(left_bgr.rows - 1, static_cast<int>(std::ceil(centre.y() + reach)));
+      for (int v = h0; v <= h1; ++v) {
+        const float* d_row = disparity.ptr<float>(v);
+        for (int u = w0; u <= w1; ++u) {
+          const double du = u - centre.x(), dv = v - centre.y();
+          if (du * du + dv * dv > reach * reach) continue;
+          const float d = d_row[u];
+          if (std::isfinite(d) && d + rig.doffs > 0 &&
+              std::abs(d - plane.At(u, v)) <= options.inlier_tolerance) {
+            px.push_back({static_cast<float>(u), static_cast<float>(v), d});
+          }
+        }
+      }
+      use.assign(px.size(), 1);
+      const DisparityPlane wide = FitDisparityPlane(px, use, centre.x(), centre.y());
+      if (wide.ok) {
+        plane.a = wide.a;
+        plane.b = wide.b;
+        plane.k =
+            d_at - wide.a * (centroid.x() - centre.x()) - wide.b * (centroid.y() - centre.y());
+      }
+    }
     const double c0 = plane.At(cam.cx, cam.cy) + rig.doffs;
     Eigen::Vector3d normal(plane.a, plane.b * cam.fy / cam.fx, c0 / cam.fx);
     if (!(normal.norm() > 0) || !normal.allFinite()) return false;

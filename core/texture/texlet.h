@@ -24,6 +24,15 @@ struct TexletOptions {
   double min_cell_fraction = 0.5;    // of a full hexagon's area inside the image
   double inlier_tolerance = 1.0;     // px: disparity residual to the cell's plane fit
   double min_inlier_fraction = 0.6;  // of the valid pixels agreeing with the plane fit
+  // The normal from the disparity pixels within this many cell radii of the cell centre that
+  // fit the cell's own plane (within inlier_tolerance); the position and disparity stay the
+  // cell's own. 1 = the cell alone (the default). The matcher's noise is correlated over its
+  // block, so one cell gives noisy normals where contrast is low: before the links' noise
+  // allowance, 2 took the median texlet normal error on demo/single_standing's lit faces from
+  // 4.1 to 1.5 deg, but moved two grasp checks past their thresholds (GraspDemo: an s2EGA1
+  // contact normal 16.7 deg from its face, 15 allowed; a pre-grasp penetration of 5.4 mm, 5
+  // allowed), so it is not the default yet.
+  double normal_support = 1.0;
   // A 3D link survives when the centres are at most this many grid spacings apart, the
   // spacing being the 3D length of one cell step at the pair's mean depth.
   double link_max_spacings = 3.0;
@@ -54,6 +63,8 @@ struct TexletOptions {
       "px: disparity residual to the cell plane; in (0, inf)");
     v("min_inlier_fraction", min_inlier_fraction,
       "fraction: of valid pixels on the cell plane; in [0, 1]");
+    v("normal_support", normal_support,
+      "cell radii: reach of the pixels the normal is fitted to (1 = the cell); in [1, 4]");
     v("link_max_spacings", link_max_spacings,
       "grid spacings: max 3D distance of a link; in (0, inf)");
     v("link_use_orientation", link_use_orientation, "links also need similar normals");

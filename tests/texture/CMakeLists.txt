@@ -10,7 +10,10 @@ ecvgrasp_test(texture_test
     # (demo/double_touching face 4, the tea box's top: 75.6% of 127 since the texlet links'
     # noise allowance, 68.5% before).
     TextureGroundTruth.EveryBoxFaceCoveredByOnePureSurface
-    )
+    # The same face, away from the light and seen at 66 deg: texlets cover 68% of its pixels,
+    # the two largest of its 4 surfaces 31% (60% needed); texlets in no surfling (multi-coloured
+    # print: colour pools under 3 texlets) make most of the rest.
+    TextureGroundTruth.ShadowedFaceOfTheStandingSaltboxIsCoveredByAtMostTwoSurfaces)
 # One set of defaults from 0.6 to 3 m and 640x480 to 2048x1536 (issue 11, scenes/scale). Known
 # failures as measured when registered (README.md, "Known limits"); "share": of a face's texlets
 # in its best surface (90% needed).

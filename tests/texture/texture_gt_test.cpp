@@ -323,6 +323,70 @@ TEST(TextureGroundTruth, TableSurfaceIsTableAndObjectSurfacesAreNot) {
   }
 }
 
+// Issue 11 item 2: a box face turned away from the light (lit by ambient light only, with the
+// sensor's noise) still gets texlets where the pair has texture: texlets of at most two
+// surfaces cover at least 60% of its visible pixels (GT ids and normals; a pixel is covered
+// when the hex cell it falls in holds a texlet of one of the face's two largest surfaces).
+TEST(TextureGroundTruth, ShadowedFaceOfTheStandingSaltboxIsCoveredByAtMostTwoSurfaces) {
+  const TextureCase& c = GetTextureCase("demo/single_standing");
+  ASSERT_FALSE(c.scene.lights.empty());
+  ASSERT_TRUE(c.frame.rig.world_from_cam.has_value());
+  const Eigen::Vector3d light =
+      c.frame.rig.world_from_cam->inverse() * c.scene.lights.front().position;
+  const auto surface_of = TexletSurfaces(c.result);
+  const HexGrid& grid = c.result.grid;
+  std::map<std::pair<int, int>, size_t> texlet_of_cell;
+  for (const Texlet& t : c.result.texlets) texlet_of_cell[{t.grid_row, t.grid_col}] = t.id.value;
+  int shadowed = 0;
+  for (size_t f = 1; f < c.faces.face_id.size(); ++f) {
+    if (c.faces.face_id[f] < 2 || c.faces.face_pixels[f] < 2000) continue;
+    // The face's centre from its GT points; turned away when the light is behind its plane.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int v = 0; v < c.faces.labels.rows; ++v) {
+      for (int u = 0; u < c.faces.labels.cols; ++u) {
+        Eigen::Vector3d p;
+        if (c.faces.labels.at<int>(v, u) == static_cast<int>(f) &&
+            GroundTruthPoint(c.frame.gt, c.frame.rig, u, v, p)) {
+          centre += p;
+          ++n;
+        }
+      }
+    }
+    centre /= std::max(n, 1);
+    if (c.faces.face_normal[f].dot(light - centre) >= 0) continue;
+    ++shadowed;
+    std::map<int, int> by_surface;
+    for (size_t i = 0; i < c.result.texlets.size(); ++i) {
+      if (c.texlet_face[i] == static_cast<int>(f) && surface_of[i].valid())
+        ++by_surface[surface_of[i].value];
+    }
+    std::vector<std::pair<int, int>> ranked;  // (texlets, surface)
+    for (auto [sid, k] : by_surface) ranked.push_back({k, sid});
+    std::sort(ranked.rbegin(), ranked.rend());
+    std::set<int> top;
+    for (size_t k = 0; k < ranked.size() && k < 2; ++k) top.insert(ranked[k].second);
+    int covered = 0, any_texlet = 0;
+    for (int v = 0; v < c.faces.labels.rows; ++v) {
+      for (int u = 0; u < c.faces.labels.cols; ++u) {
+        if (c.faces.labels.at<int>(v, u) != static_cast<int>(f)) continue;
+        int row = 0, col = 0;
+        grid.CellOf(u, v, row, col);
+        const auto it = texlet_of_cell.find({row, col});
+        if (it == texlet_of_cell.end()) continue;
+        ++any_texlet;
+        covered += surface_of[it->second].valid() && top.count(surface_of[it->second].value);
+      }
+    }
+    const double px = c.faces.face_pixels[f];
+    std::cout << "shadowed face " << f << ": " << c.faces.face_pixels[f] << " px, texlets cover "
+              << 100.0 * any_texlet / px << "%, the two largest of " << ranked.size()
+              << " surfaces " << 100.0 * covered / px << "%\n";
+    EXPECT_GE(covered / px, 0.6) << "face " << f;
+  }
+  EXPECT_GE(shadowed, 1) << "the light sits behind no visible box face";
+}
+
 TEST(TextureGroundTruth, RansacTablePlaneWithin5mmAnd2Deg) {
   for (const std::string& name : kScenes) {
     const TextureCase& c = GetTextureCase(name);
