@@ -2,6 +2,7 @@
 #include "app/bench_report.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <functional>
@@ -153,13 +154,17 @@ std::vector<Finding> CheckFindings(const nlohmann::json& summary) {
                              Num(n1("single/standing", "s3EGA1")))});
   }
   {
-    std::string worst;
+    // Strictly worst: a tie at the bottom (several types at 0 when none of their grasps
+    // survives the pre-grasp checks) does not single e2EGA2 out.
     double wv = 2;
+    for (const auto& t : six) wv = std::min(wv, n1("all", t));
+    std::vector<std::string> worst;
     for (const auto& t : six)
-      if (n1("all", t) < wv) wv = n1("all", t), worst = t;
-    f.push_back({"e2EGA2 is the worst type", have, have && worst == "e2EGA2",
-                 fmt::format("all scenes, N = 1: worst {} ({}), e2EGA2 {}", worst, Num(wv),
-                             Num(n1("all", "e2EGA2")))});
+      if (n1("all", t) <= wv + 1e-9) worst.push_back(t);
+    f.push_back(
+        {"e2EGA2 is the worst type", have, have && worst == std::vector<std::string>{"e2EGA2"},
+         fmt::format("all scenes, N = 1: worst {} ({}{}), e2EGA2 {}", fmt::join(worst, ", "),
+                     Num(wv), worst.size() > 1 ? ", tied" : "", Num(n1("all", "e2EGA2")))});
   }
   {
     bool ok = have;

@@ -39,8 +39,11 @@ TEST(BenchReport, FindingsFollowTheNumbers) {
   // Surface types: s3EGA1 0.5 over all scenes; edge types 0.
   EXPECT_TRUE(f[0].testable && f[0].reproduced) << f[0].evidence;
   EXPECT_TRUE(f[1].testable && f[1].reproduced) << f[1].evidence;  // s3EGA1 best standing
-  // Every edge type ties at 0: the first of them (e2EGA1) is "worst", not e2EGA2.
+  // Every type but s3EGA1 ties at 0: a tie does not make e2EGA2 the worst.
   EXPECT_TRUE(f[2].testable && !f[2].reproduced) << f[2].evidence;
+  EXPECT_NE(f[2].evidence.find("worst e2EGA1, e2EGA2, e2EGA3, s2EGA1, s2EGA3 (0.00, tied)"),
+            std::string::npos)
+      << f[2].evidence;
   EXPECT_TRUE(f[4].testable && f[4].reproduced) << f[4].evidence;   // lying 0 < standing 1
   EXPECT_FALSE(f[5].testable);                                      // no pairs in the suite
   EXPECT_TRUE(f[6].testable && !f[6].reproduced) << f[6].evidence;  // 0-1 grasps per scene
@@ -56,6 +59,29 @@ TEST(BenchReport, EgasBeatTheBaselinesWhenTheirMeanIsHigherAtOneAndTenGrasps) {
   EXPECT_TRUE(better.testable && !better.reproduced) << better.evidence;
   const std::string page = BenchReportHtml(HandMadeSummary(TrialOutcome::kMiss));
   EXPECT_NE(page.find("<th>antipodal</th>"), std::string::npos);
+}
+
+TEST(BenchReport, E2Ega2IsWorstOnlyWhenStrictlyLowest) {
+  // e2EGA2 at 0 with e2EGA3 (the full run's case: pinches that never pass the collision
+  // check), the rest above: tied, not reproduced; with e2EGA3 above too: reproduced.
+  const auto findings = [](TrialOutcome e2ega3) {
+    std::vector<GraspOutcome> a;
+    int id = 0;
+    for (const char* t : {"e2EGA1", "e2EGA3", "s2EGA1", "s3EGA1", "s2EGA3"})
+      a.push_back({id++, t, std::string(t) == "e2EGA3" ? e2ega3 : TrialOutcome::kNoSlip, 1});
+    a.push_back({id++, "e2EGA2", TrialOutcome::kDrop, 1});
+    SceneOutcomes s{"s", "single/standing", "box", a, {}};
+    EvaluationOptions o;
+    o.draws = 0;
+    return CheckFindings(SummaryToJson(Evaluate({s}, o)));
+  };
+  const std::vector<Finding> tied = findings(TrialOutcome::kMiss);
+  EXPECT_FALSE(tied[2].reproduced) << tied[2].evidence;
+  EXPECT_NE(tied[2].evidence.find("worst e2EGA2, e2EGA3 (0.00, tied)"), std::string::npos)
+      << tied[2].evidence;
+  const std::vector<Finding> alone = findings(TrialOutcome::kNoSlip);
+  EXPECT_TRUE(alone[2].reproduced) << alone[2].evidence;
+  EXPECT_NE(alone[2].evidence.find("worst e2EGA2 (0.00)"), std::string::npos) << alone[2].evidence;
 }
 
 TEST(BenchReport, PageEscapesNamesHasAPlotPerCategoryAndIsDeterministic) {
