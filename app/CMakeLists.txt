@@ -22,6 +22,6 @@ ecvgrasp_library(ecv_app SOURCES bench_command.cpp bench_report.cpp commands.cpp
 target_include_directories(ecv_app SYSTEM PRIVATE ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(ecv_app PRIVATE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(ecvgrasp main.cpp)
+add_executable(ecvgrasp main.cpp heap.cpp)
 target_compile_options(ecvgrasp PRIVATE ${ECVGRASP_WARNINGS})
 target_link_libraries(ecvgrasp PRIVATE ecv_app CLI11::CLI11 spdlog::spdlog)

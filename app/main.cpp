@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // ecvgrasp command line. Exit codes: 0 success, 1 failure during work, 2 bad usage or input
 // (one line on stderr saying what and where).
-#include <malloc.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -12,6 +11,7 @@
 
 #include "app/bench_command.h"
 #include "app/commands.h"
+#include "app/heap.h"
 #include "app/version.h"
 #include "core/common/errors.h"
 
@@ -53,12 +53,7 @@ std::optional<ecvgrasp::AnalyzeInput> PairArgs(const std::string& command,
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
-  // The stages allocate and free images of megabytes (a 1280x960 pair's DFT spectra are 11 MB
-  // each). glibc returns blocks above its mmap threshold to the kernel when they are freed, and
-  // the next image is page-faulted in again and zeroed; in the heap, freed images are reused.
-  // (analyze of a 1280x960 pair: a third fewer page faults, ~0.2 s less system time.)
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // bytes: glibc's upper bound for the threshold
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  ecvgrasp::PrepareHeap();  // before any thread: see heap.h
   auto logger = spdlog::stderr_logger_st("ecvgrasp");
   logger->set_pattern("ecvgrasp: %v");
   spdlog::set_default_logger(logger);

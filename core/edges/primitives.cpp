@@ -78,31 +78,44 @@ std::shared_ptr<const cv::Mat> FilterBank(int w, int h, double wavelength, doubl
   static std::mutex mutex;
   static std::map<std::tuple<int, int, double, double>, std::shared_ptr<const cv::Mat>> cache;
   const auto key = std::make_tuple(w, h, wavelength, bandwidth);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
-  }
+  // Held while the bank is made: the two images of a pair ask at once, and one makes it.
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
   const double norm = 1.0 / StepAmplitude(wavelength, bandwidth);
   auto filter = std::make_shared<cv::Mat>(h, w, CV_32FC3);
-  for (int y = 0; y < h; ++y) {
-    const double vy = (y <= h / 2 ? y : y - h) / static_cast<double>(h);
-    const bool nyquist_row = (h % 2 == 0 && y == h / 2);
-    cv::Vec3f* row = filter->ptr<cv::Vec3f>(y);
-    for (int x = 0; x < w; ++x) {
-      const double ux = (x <= w / 2 ? x : x - w) / static_cast<double>(w);
-      const double r = std::sqrt(ux * ux + vy * vy);
-      if (r == 0) {
-        row[x] = cv::Vec3f(0, 0, 0);
-        continue;
+  // Frequencies (u, v) with u = x / w for x <= w / 2, else (x - w) / w (likewise v). The bank
+  // is even in u and v, its odd parts odd: columns x > w / 2 are the mirror of w - x with the
+  // u part negated, rows y > h / 2 the mirror of h - y with the v part negated, which are
+  // exactly the values computed there (IEEE negation is exact). A quarter is computed.
+  const int half_w = w / 2, half_h = h / 2;
+  cv::parallel_for_(cv::Range(0, half_h + 1), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const double vy = y / static_cast<double>(h);
+      const bool nyquist_row = (h % 2 == 0 && y == half_h);
+      cv::Vec3f* row = filter->ptr<cv::Vec3f>(y);
+      for (int x = 0; x <= half_w; ++x) {
+        const double ux = x / static_cast<double>(w);
+        const double r = std::sqrt(ux * ux + vy * vy);
+        if (r == 0) {
+          row[x] = cv::Vec3f(0, 0, 0);
+          continue;
+        }
+        const bool nyquist_col = (w % 2 == 0 && x == half_w);
+        const double g = RadialFilter(r, wavelength, bandwidth) * norm;
+        row[x] =
+            cv::Vec3f(static_cast<float>(g), nyquist_col ? 0.0f : static_cast<float>(g * ux / r),
+                      nyquist_row ? 0.0f : static_cast<float>(g * vy / r));
       }
-      const bool nyquist_col = (w % 2 == 0 && x == w / 2);
-      const double g = RadialFilter(r, wavelength, bandwidth) * norm;
-      row[x] = cv::Vec3f(static_cast<float>(g), nyquist_col ? 0.0f : static_cast<float>(g * ux / r),
-                         nyquist_row ? 0.0f : static_cast<float>(g * vy / r));
+      for (int x = half_w + 1; x < w; ++x) {
+        const cv::Vec3f& m = row[w - x];
+        row[x] = cv::Vec3f(m[0], -m[1], m[2]);
+      }
+      if (y == 0 || (h % 2 == 0 && y == half_h)) continue;
+      cv::Vec3f* mirror = filter->ptr<cv::Vec3f>(h - y);
+      for (int x = 0; x < w; ++x) mirror[x] = cv::Vec3f(row[x][0], row[x][1], -row[x][2]);
     }
-  }
-  std::lock_guard<std::mutex> lock(mutex);
+  });
   if (cache.size() >= 8) cache.clear();  // a handful of image sizes per process at most
   cache[key] = filter;
   return filter;

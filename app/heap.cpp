@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#include "app/heap.h"
+
+#include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <climits>
+#include <cstdint>
+#include <cstdlib>
+
+namespace ecvgrasp {
+
+HeapSetup PrepareHeap(std::size_t reserve_bytes) {
+  HeapSetup setup;
+  mallopt(M_ARENA_MAX, 1);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // bytes: glibc's upper bound for the threshold
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizers' allocators own malloc; the heap below is not theirs.
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  static_cast<void>(reserve_bytes);
+  return setup;
+#else
+  // Never trim below the reserve: it is freed once below and must stay the heap's top.
+  const std::size_t trim = reserve_bytes + (std::size_t{512} << 20);
+  mallopt(M_TRIM_THRESHOLD, static_cast<int>(std::min<std::size_t>(trim, INT_MAX)));
+  if (reserve_bytes == 0 || trim > INT_MAX) return setup;
+  // One block of the reserve's size from the heap (mmap off for this one call), freed again:
+  // the heap's free top now spans it, untouched.
+  mallopt(M_MMAP_MAX, 0);
+  void* block = std::malloc(reserve_bytes);
+  mallopt(M_MMAP_MAX, 65536);  // glibc's default
+  if (block == nullptr) return setup;
+  const auto begin = reinterpret_cast<std::uintptr_t>(block);
+  std::free(block);
+  const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+  // The block must be where the heap grew (a preloaded allocator may put it elsewhere).
+  if (end == static_cast<std::uintptr_t>(-1) || end < first || end - begin < reserve_bytes ||
+      end - begin > 2 * reserve_bytes) {
+    return setup;
+  }
+  if (madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE) == 0) {
+    setup.huge_pages = true;
+    setup.reserved = end - first;
+  }
+  return setup;
+#endif
+}
+
+}  // namespace ecvgrasp
