@@ -240,13 +240,22 @@ struct Candidate {
   float priority = 0;  // placement order (see ExtractPrimitives)
 };
 
-// Orientation from a total-least-squares line through the sub-pixel edge points (the
-// non-maximum-suppression candidates) within `radius` of `centre` that lie on the primitive's
-// line and share its orientation. Averaging the positions of ~2 * radius points along the edge
-// is several times more accurate under noise than the local structure tensor, and the 3D
-// direction from two back-projected planes amplifies 2D orientation errors.
-double RefineOrientation(const std::vector<std::vector<Candidate>>& per_row, const cv::Mat& index,
-                         const Eigen::Vector2d& centre, double orientation, double radius) {
+// Orientation and position from a total-least-squares line through the sub-pixel edge points
+// (the non-maximum-suppression candidates) within `radius` of `centre` that lie on the
+// primitive's line and share its orientation. Averaging the positions of ~2 * radius points
+// along the edge is several times more accurate under noise than the local structure tensor,
+// and the 3D direction from two back-projected planes amplifies 2D orientation errors. The
+// position moves across the edge onto the fitted line (along the edge it stays): one pixel's
+// amplitude peak is noisy by a tenth of a pixel on weak or fine texture, which is 0.5% of the
+// depth at 2 m for a 640 px camera; the line through ~2 * radius points is not (issue 11).
+// On a curved outline of radius R the line sits radius^2 / (6 R) inside the curve (0.1 px for
+// R = 100 px at 1280 px wide).
+struct RefinedLine {
+  double orientation;
+  Eigen::Vector2d position;
+};
+RefinedLine RefineLine(const std::vector<std::vector<Candidate>>& per_row, const cv::Mat& index,
+                       const Eigen::Vector2d& centre, double orientation, double radius) {
   const Eigen::Vector2d t(std::cos(orientation), std::sin(orientation));
   const Eigen::Vector2d n(-t.y(), t.x());
   const int y0 = std::max(0, static_cast<int>(std::floor(centre.y() - radius)));
@@ -273,7 +282,8 @@ double RefineOrientation(const std::vector<std::vector<Candidate>>& per_row, con
       syy += d.y() * d.y();
     }
   }
-  if (count < 5) return orientation;
+  const RefinedLine unchanged{orientation, centre};
+  if (count < 5) return unchanged;
   Eigen::Matrix2d cov;
   cov(0, 0) = sxx - sx * sx / count;
   cov(0, 1) = cov(1, 0) = sxy - sx * sy / count;
@@ -284,10 +294,12 @@ double RefineOrientation(const std::vector<std::vector<Candidate>>& per_row, con
   const double tr = cov.trace(), det = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
   const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
   const double l_max = tr / 2 + disc, l_min = tr / 2 - disc;
-  if (!(l_max > 9 * std::max(l_min, 1e-12))) return orientation;
+  if (!(l_max > 9 * std::max(l_min, 1e-12))) return unchanged;
+  const Eigen::Vector2d normal(-std::sin(o), std::cos(o));
+  const Eigen::Vector2d mean(sx / count, sy / count);
   if (o < 0) o += kPi;
   if (o >= kPi) o -= kPi;
-  return o;
+  return RefinedLine{o, centre + normal * mean.dot(normal)};
 }
 
 }  // namespace
@@ -659,8 +671,10 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
     p.coherence = m.coherence.at<float>(c.py, c.px);
     p.kind = kind;
     p.length = length;
-    p.orientation =
-        RefineOrientation(per_row, cand_index, p.position, p.orientation, line_fit_radius);
+    const RefinedLine line =
+        RefineLine(per_row, cand_index, p.position, p.orientation, line_fit_radius);
+    p.orientation = line.orientation;
+    p.position = line.position;
     p.phase = PhaseAt(m, p.position, p.orientation);
     p.confidence = std::min(1.0, p.amplitude / options.full_confidence_amplitude) *
                    std::clamp(p.coherence, 0.0, 1.0);

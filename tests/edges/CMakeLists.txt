@@ -6,25 +6,27 @@ ecvgrasp_test(edges_test
           rectify_test.cpp edge_demo_test.cpp edge_test_scene.cpp edge_gt.cpp
   DEPS ecv_edges ecv_overlay_edges ecv_render_embree ecv_scene
   KNOWN_FAILURES
-    # Top edges covered by one contour: 80 / 62 / 28 / 62% (70% needed).
+    # Top edges covered by one contour: 81 / 70 / 25 / 72% (70% needed; 80 / 62 / 28 / 62% before
+    # primitives were placed on their fitted line).
     DemoStanding.TopEdgesOfTheBoxAreCoveredByContours
-    # Top edges 0 and 2: facing colours Delta E 25.5 (20 allowed), coplanarity 2.4 deg.
+    # Top edges 0 and 2: facing colours Delta E 24.6 (20 allowed), coplanarity 2.2 deg.
     DemoStanding.OppositeTopEdgesAreCoplanarAndCocoloured
-    # Top edges covered by one contour: 78 / 22 / 39 / 10%.
+    # Top edges covered by one contour: 86 / 38 / 68 / 21% (78 / 22 / 39 / 10% before).
     DemoLying.TopEdgesOfTheBoxAreCoveredByContours
-    # Top edges 1 and 3: coplanarity 21.2 deg (edges 0 and 2: 0.5 deg, Delta E 1.0, a seed).
+    # Top edges 1 and 3: coplanarity 13.5 deg (edges 0 and 2: 0.0 deg, Delta E 1.3, a seed).
     DemoLying.OppositeTopEdgesAreCoplanarAndCocoloured
-    # The can's top rim: the best contour covers 24% of its 104 visible samples.
+    # The can's top rim: the best contour covers 25% of its 104 visible samples.
     DemoDoubleApart.CanRimIsCoveredByOneOfItsContours
-    # Tea box top edges covered by one contour: 90 / 7 / 39 / 44%.
+    # Tea box top edges covered by one contour: 90 / 13 / 84 / 11%.
     DemoDoubleApart.TeaBoxTopEdgesAreCoveredByItsOwnContours
-    # Tea box top edges 1 and 3: facing colours Delta E 68.9 (edges 0 and 2: 1.1 deg, Delta E 1.0).
+    # Tea box top edges 0 and 2: facing colours Delta E 67.1; edges 1 and 3: one contour covers both.
     DemoDoubleApart.TeaBoxOppositeTopEdgesAreCoplanarAndCocoloured
-    # 106 contours: 6 on the saltbox, 12 on the tea box. Saltbox top edges: 56 / 42 / 0 / 0%.
+    # 195 contours: 8 on the saltbox, 15 on the tea box. Saltbox top edges: 70 / 14 / 0 / 54%.
     DemoDoubleTouching.SaltboxTopEdgesAreCoveredByItsOwnContours
-    # Tea box top edges (3 visible): 53 / 2 / 45%.
+    # Tea box top edges (3 visible): 63 / 11 / 72%.
     DemoDoubleTouching.TeaBoxTopEdgesAreCoveredByItsOwnContours
-    # Saltbox: top edges 2 and 3 have no contour; tea box edges 0 and 2: Delta E 66.6.
+    # Saltbox: top edge 2 has no contour, edges 1 and 3 49 deg apart; tea box edges 0 and 2:
+    # Delta E 66.3.
     DemoDoubleTouching.SaltboxOppositeTopEdgesAreCoplanarAndCocoloured
     DemoDoubleTouching.TeaBoxOppositeTopEdgesAreCoplanarAndCocoloured)
 # Link records of the edge branch (issue 14 item 6), apart from edges_test.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <opencv2/core.hpp>
 
 #include "tests/edges/synthetic_image.h"
@@ -75,6 +76,39 @@ TEST_P(StepEdge, OrientationWithin2DegAndPositionWithinPoint2Px) {
 
 INSTANTIATE_TEST_SUITE_P(Angles, StepEdge,
                          ::testing::Values(0.0, 20.0, 45.0, 70.0, 90.0, 110.0, 160.0));
+
+// Under sensor noise one pixel's amplitude peak wanders across the edge; the position on the
+// line fitted through the edge points around it does not (issue 11: 0.1 px of disparity is 0.5%
+// of the depth at 2 m for a 640 px camera). Noise sigma 0.04 per channel on a 0.3 step: the
+// peak alone measured 0.186 px RMS here, the fitted line 0.074 px.
+TEST(Primitives, PositionUnderNoiseIsWithinATenthOfAPixel) {
+  const double o = 70 * kPi / 180.0;
+  const Eigen::Vector2d centre(100.37, 99.71);
+  cv::Mat image =
+      Render([&](double x, double y) { return SignedDistance(x, y, centre, o) > 0 ? 0.6 : 0.3; });
+  cv::Mat noise(image.size(), CV_32FC3);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.04 * 255);
+  cv::Mat noisy;
+  image.convertTo(noisy, CV_32FC3);
+  noisy += noise;
+  noisy.convertTo(image, CV_8UC3);
+  const auto primitives = InnerI1D(ExtractPrimitives(image, UnscaledOptions()), 20);
+  // Localisation only: the primitives on the edge (noise makes a few elsewhere).
+  double sum2 = 0;
+  int on_edge = 0;
+  for (const auto& p : primitives) {
+    const double d = SignedDistance(p.position.x(), p.position.y(), centre, o);
+    if (std::abs(d) > 2) continue;
+    sum2 += d * d;
+    ++on_edge;
+  }
+  ASSERT_GE(on_edge, 15);
+  const double rms = std::sqrt(sum2 / on_edge);
+  std::printf("%d of %zu primitives on the edge, across-edge position error %.3f px RMS\n", on_edge,
+              primitives.size(), rms);
+  EXPECT_LT(rms, 0.1);
+}
 
 TEST(Primitives, MinimumSpacingHolds) {
   const cv::Mat image = Render([](double x, double y) {
