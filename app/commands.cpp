@@ -218,13 +218,18 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
     }
   }
   const AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/false);
-  WriteJsonFile(staged.path() / "hierarchy.json", result.hierarchy,
-                OutputJsonLayout("hierarchy.json"));
-  WriteJsonFile(staged.path() / "options.json", PipelineOptionsToJson(options));
-  for (const auto& [name, content] : result.files) {
-    WriteJsonFile(staged.path() / name, content, OutputJsonLayout(name));
+  // The files are independent: written side by side (hierarchy.json takes the longest).
+  const fs::path& dir = staged.path();
+  tbb::task_group writes;
+  writes.run([&] {
+    WriteJsonFile(dir / "hierarchy.json", result.hierarchy, OutputJsonLayout("hierarchy.json"));
+  });
+  writes.run([&] { WriteJsonFile(dir / "options.json", PipelineOptionsToJson(options)); });
+  for (const auto& file : result.files) {
+    writes.run([&] { WriteJsonFile(dir / file.first, file.second, OutputJsonLayout(file.first)); });
   }
-  WriteRawFiles(staged.path(), result.raw_files);
+  writes.run([&] { WriteRawFiles(dir, result.raw_files); });
+  writes.wait();  // rethrows a failed write's exception
   staged.Commit();
   spdlog::info("wrote {}", (staged.final_path() / "hierarchy.json").string());
 }

@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <exception>
+#include <functional>
+#include <future>
 #include <map>
 #include <thread>
 
@@ -173,8 +175,18 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
   std::vector<RowPictures3D> pictures_3d;
   std::vector<std::pair<std::string, std::string>> timing_rows;
   const std::vector<PipelineStage>& stages = PipelineStages();
+  // What needs only the frame starts now, beside the stages (the texture branch's disparity
+  // beside the edge branch); a future's destructor waits for it if a stage throws first.
+  std::vector<std::future<void>> prepared(stages.size());
+  for (size_t i = 0; i < stages.size(); ++i) {
+    if (!stages[i].prepare) continue;
+    prepared[i] =
+        std::async(std::launch::async, stages[i].prepare, std::cref(options), std::ref(state));
+  }
   // Each stage runs on what the earlier ones produced; what it shows of itself comes after.
-  for (const PipelineStage& stage : stages) {
+  for (size_t i = 0; i < stages.size(); ++i) {
+    const PipelineStage& stage = stages[i];
+    if (prepared[i].valid()) prepared[i].get();  // rethrows its exception
     if (stage.run) {
       std::vector<std::pair<std::string, double>> timings_ms;
       stage.run(options, state, timings_ms);

@@ -91,6 +91,7 @@ struct PipelineState {
   const Scene* scene = nullptr;  // the scene the frame was rendered from; null for a real pair
   std::optional<EdgeBranchResult> edges;
   std::optional<TextureBranchResult> texture;
+  std::optional<TextureDisparity> texture_disparity;  // the texture stage's prepare, for its run
   std::optional<GraspSet> grasps;
   std::vector<BaselineGrasps> baselines;  // the enabled baselines' grasps, in the set's frame
   std::optional<SceneTrials> trials;
@@ -125,6 +126,10 @@ struct PipelineStage {
   // Runs the stage on `state`, filling its result; appends its steps' wall-clock ms.
   void (*run)(const PipelineOptions&, PipelineState&,
               std::vector<std::pair<std::string, double>>& timings_ms) = nullptr;
+  // Work of `run` that needs only the frame and the options, not the earlier stages' results:
+  // started on a thread of its own when the pipeline starts, beside the earlier stages, and
+  // finished before `run` is called. It writes only its own member of the state.
+  void (*prepare)(const PipelineOptions&, PipelineState&) = nullptr;
   // Adds the stage's keys to hierarchy.json.
   void (*to_json)(const PipelineState&, nlohmann::json& hierarchy) = nullptr;
   // The stage's report layers, in display order.

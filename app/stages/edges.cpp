@@ -48,7 +48,7 @@ PipelineStage EdgeStage() {
     timings_ms = state.edges->timings_ms;
   };
   s.to_json = [](const PipelineState& state, nlohmann::json& hierarchy) {
-    hierarchy.update(EdgeHierarchyToJson(*state.edges));
+    MoveKeysInto(EdgeHierarchyToJson(*state.edges), hierarchy);
   };
   s.layers = [](const PipelineState& state) { return DrawEdgeLayers(state.frame, *state.edges); };
   s.layers_3d = [](const PipelineOptions&, const PipelineState& state) {

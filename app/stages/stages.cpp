@@ -9,4 +9,8 @@ const std::vector<PipelineStage>& PipelineStages() {
   return stages;
 }
 
+void MoveKeysInto(nlohmann::json&& keys, nlohmann::json& hierarchy) {
+  for (auto& [key, value] : keys.items()) hierarchy[key] = std::move(value);
+}
+
 }  // namespace ecvgrasp

@@ -123,11 +123,17 @@ PipelineStage TextureStage() {
              std::vector<std::pair<std::string, double>>& timings_ms) {
     EdgeFeatures edges;
     if (state.edges) edges = {&state.edges->segments, &state.edges->contours};
-    state.texture = RunTextureBranch(state.frame, options.texture, edges);
+    state.texture = RunTextureBranch(state.frame, options.texture, edges,
+                                     state.texture_disparity ? &*state.texture_disparity : nullptr);
+    state.texture_disparity.reset();
     timings_ms = state.texture->timings_ms;
   };
+  // Dense disparity needs the pair alone: it runs beside the edge branch.
+  s.prepare = [](const PipelineOptions& options, PipelineState& state) {
+    state.texture_disparity = ComputeTextureDisparity(state.frame, options.texture);
+  };
   s.to_json = [](const PipelineState& state, nlohmann::json& hierarchy) {
-    hierarchy.update(TextureHierarchyToJson(*state.texture));
+    MoveKeysInto(TextureHierarchyToJson(*state.texture), hierarchy);
   };
   s.layers = [](const PipelineState& state) {
     return DrawTextureLayers(state.frame, *state.texture);

@@ -2,6 +2,7 @@
 #include "core/texture/texture_branch.h"
 
 #include <type_traits>
+#include <utility>
 
 #include "core/common/timer.h"
 #include "core/io/json_file.h"
@@ -33,14 +34,32 @@ nlohmann::json IdList(const Ids& ids) {
 
 }  // namespace
 
+TextureDisparity ComputeTextureDisparity(const StereoFrame& frame,
+                                         const TextureBranchOptions& options) {
+  options.Check();
+  TextureDisparity d;
+  std::vector<std::pair<std::string, double>> ms;
+  StageTimer timer(ms);
+  d.disparity_range = DisparityRangeFor(frame.rig, options.disparity);
+  d.disparity = ComputeDisparity(frame.left, frame.right, frame.rig, options.disparity);
+  timer.Done("disparity");
+  d.ms = ms.back().second;
+  return d;
+}
+
 TextureBranchResult RunTextureBranch(const StereoFrame& frame, const TextureBranchOptions& options,
-                                     const EdgeFeatures& edges) {
+                                     const EdgeFeatures& edges, TextureDisparity* disparity) {
   options.Check();
   TextureBranchResult r;
+  TextureDisparity own;
+  if (disparity == nullptr) {
+    own = ComputeTextureDisparity(frame, options);
+    disparity = &own;
+  }
+  r.disparity_range = disparity->disparity_range;
+  r.disparity = std::move(disparity->disparity);
+  r.timings_ms.emplace_back("disparity", disparity->ms);
   StageTimer timer(r.timings_ms);
-  r.disparity_range = DisparityRangeFor(frame.rig, options.disparity);
-  r.disparity = ComputeDisparity(frame.left, frame.right, frame.rig, options.disparity);
-  timer.Done("disparity");
   r.grid = HexGrid::For(frame.left.cols, frame.left.rows, options.texlets);
   r.texlets = ExtractTexlets(frame.left, r.disparity, frame.rig, options.texlets);
   timer.Done("texlets");

@@ -69,10 +69,22 @@ struct EdgeFeatures {
   const std::vector<Contour>* contours = nullptr;
 };
 
+// The branch's first step, dense disparity, which needs the pair alone: a caller can run it
+// beside the edge branch and hand it to RunTextureBranch (the result is the same).
+struct TextureDisparity {
+  cv::Mat disparity;                     // as TextureBranchResult::disparity
+  DisparitySearchRange disparity_range;  // as TextureBranchResult::disparity_range
+  double ms = 0;                         // wall-clock ms it took
+};
+TextureDisparity ComputeTextureDisparity(const StereoFrame& frame,
+                                         const TextureBranchOptions& options);
+
 // Runs the branch on a rectified pair. Throws InputError for options or a working volume
 // impossible for the calibration. A pair without texture gives an empty hierarchy.
+// `disparity`, when given, is ComputeTextureDisparity(frame, options), moved in.
 TextureBranchResult RunTextureBranch(const StereoFrame& frame, const TextureBranchOptions& options,
-                                     const EdgeFeatures& edges = {});
+                                     const EdgeFeatures& edges = {},
+                                     TextureDisparity* disparity = nullptr);
 
 // hierarchy.json's texture keys: "texlets", "seams", "surflings", "surfaces", "table" (left
 // camera frame, metres; colours linear RGB; ids index the lists; seam ends in left-image px).
