@@ -1,14 +1,50 @@
 // SPDX-License-Identifier: MIT
 #include "render/osmesa/gl_context.h"
 
+#include <dlfcn.h>
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <mutex>
 #include <vector>
 
 #include "core/common/errors.h"
 
 namespace ecvgrasp::internal {
+
+namespace gl {
+#define ECVGRASP_GL_DEFINE(name) decltype(name##_) name##_ = nullptr;
+ECVGRASP_GL_FUNCTIONS(ECVGRASP_GL_DEFINE)
+#undef ECVGRASP_GL_DEFINE
+}  // namespace gl
+
+void LoadOsMesa() {
+  static std::once_flag once;
+  static std::string failure;
+  std::call_once(once, [] {
+    // The soname Debian's libosmesa6 installs, then the development symlink.
+    void* library = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+      library = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+      if (library != nullptr) break;
+    }
+    if (library == nullptr) {
+      const char* why = dlerror();
+      failure = fmt::format("OSMesa: cannot open libOSMesa.so.8 ({}; install libosmesa6)",
+                            why ? why : "not found");
+      return;
+    }
+    // Kept open for the life of the process (contexts may outlive any one owner).
+#define ECVGRASP_GL_LOAD(name)                                                  \
+  gl::name##_ = reinterpret_cast<decltype(gl::name##_)>(dlsym(library, #name)); \
+  if (gl::name##_ == nullptr && failure.empty()) {                              \
+    failure = "OSMesa: libOSMesa.so.8 has no " #name;                           \
+  }
+    ECVGRASP_GL_FUNCTIONS(ECVGRASP_GL_LOAD)
+#undef ECVGRASP_GL_LOAD
+  });
+  if (!failure.empty()) throw WorkError(failure);
+}
 
 std::string GlErrorName(GLenum code) {
   switch (code) {
@@ -45,6 +81,7 @@ void CheckGl(const std::string& context) {
 }
 
 OsMesaContext::OsMesaContext() {
+  LoadOsMesa();
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,

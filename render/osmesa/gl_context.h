@@ -23,6 +23,140 @@
 #include <cstdint>
 #include <string>
 
+// libOSMesa is opened at run time (dlopen) when the first context is made, not linked: it
+// brings in LLVM (llvmpipe), and loading that costs every ecvgrasp process ~60 ms of CPU and
+// 3,300 page faults, also the processes that never draw (analyze). Each OSMesa and OpenGL
+// function used is a pointer in ecvgrasp::internal::gl, filled from the library; the macros
+// below make the usual names call through it. A function not listed here does not link.
+#define ECVGRASP_GL_FUNCTIONS(X)      \
+  X(OSMesaCreateContextAttribs)       \
+  X(OSMesaDestroyContext)             \
+  X(OSMesaGetCurrentContext)          \
+  X(OSMesaMakeCurrent)                \
+  X(glAttachShader)                   \
+  X(glBindBuffer)                     \
+  X(glBindFramebuffer)                \
+  X(glBindRenderbuffer)               \
+  X(glBindVertexArray)                \
+  X(glBlendFunc)                      \
+  X(glBlitFramebuffer)                \
+  X(glBufferData)                     \
+  X(glCheckFramebufferStatus)         \
+  X(glClear)                          \
+  X(glClearColor)                     \
+  X(glClearDepth)                     \
+  X(glCompileShader)                  \
+  X(glCreateProgram)                  \
+  X(glCreateShader)                   \
+  X(glDeleteBuffers)                  \
+  X(glDeleteFramebuffers)             \
+  X(glDeleteProgram)                  \
+  X(glDeleteRenderbuffers)            \
+  X(glDeleteShader)                   \
+  X(glDeleteVertexArrays)             \
+  X(glDepthFunc)                      \
+  X(glDepthMask)                      \
+  X(glDisable)                        \
+  X(glDrawArrays)                     \
+  X(glEnable)                         \
+  X(glEnableVertexAttribArray)        \
+  X(glFramebufferRenderbuffer)        \
+  X(glGenBuffers)                     \
+  X(glGenFramebuffers)                \
+  X(glGenRenderbuffers)               \
+  X(glGenVertexArrays)                \
+  X(glGetError)                       \
+  X(glGetIntegerv)                    \
+  X(glGetProgramInfoLog)              \
+  X(glGetProgramiv)                   \
+  X(glGetShaderInfoLog)               \
+  X(glGetShaderiv)                    \
+  X(glGetString)                      \
+  X(glGetUniformLocation)             \
+  X(glLinkProgram)                    \
+  X(glPixelStorei)                    \
+  X(glReadPixels)                     \
+  X(glRenderbufferStorageMultisample) \
+  X(glShaderSource)                   \
+  X(glUniform1f)                      \
+  X(glUniform1i)                      \
+  X(glUniform2f)                      \
+  X(glUniformMatrix4fv)               \
+  X(glUseProgram)                     \
+  X(glVertexAttribPointer)            \
+  X(glViewport)
+
+namespace ecvgrasp::internal::gl {
+#define ECVGRASP_GL_DECLARE(name) extern decltype(&::name) name##_;
+ECVGRASP_GL_FUNCTIONS(ECVGRASP_GL_DECLARE)
+#undef ECVGRASP_GL_DECLARE
+}  // namespace ecvgrasp::internal::gl
+
+namespace ecvgrasp::internal {
+// Opens libOSMesa and fills the table (once per process; thread-safe). Throws WorkError
+// naming the library when it cannot be opened or lacks a function.
+void LoadOsMesa();
+}  // namespace ecvgrasp::internal
+
+// clang-format off
+#define OSMesaCreateContextAttribs ::ecvgrasp::internal::gl::OSMesaCreateContextAttribs_
+#define OSMesaDestroyContext ::ecvgrasp::internal::gl::OSMesaDestroyContext_
+#define OSMesaGetCurrentContext ::ecvgrasp::internal::gl::OSMesaGetCurrentContext_
+#define OSMesaMakeCurrent ::ecvgrasp::internal::gl::OSMesaMakeCurrent_
+#define glAttachShader ::ecvgrasp::internal::gl::glAttachShader_
+#define glBindBuffer ::ecvgrasp::internal::gl::glBindBuffer_
+#define glBindFramebuffer ::ecvgrasp::internal::gl::glBindFramebuffer_
+#define glBindRenderbuffer ::ecvgrasp::internal::gl::glBindRenderbuffer_
+#define glBindVertexArray ::ecvgrasp::internal::gl::glBindVertexArray_
+#define glBlendFunc ::ecvgrasp::internal::gl::glBlendFunc_
+#define glBlitFramebuffer ::ecvgrasp::internal::gl::glBlitFramebuffer_
+#define glBufferData ::ecvgrasp::internal::gl::glBufferData_
+#define glCheckFramebufferStatus ::ecvgrasp::internal::gl::glCheckFramebufferStatus_
+#define glClear ::ecvgrasp::internal::gl::glClear_
+#define glClearColor ::ecvgrasp::internal::gl::glClearColor_
+#define glClearDepth ::ecvgrasp::internal::gl::glClearDepth_
+#define glCompileShader ::ecvgrasp::internal::gl::glCompileShader_
+#define glCreateProgram ::ecvgrasp::internal::gl::glCreateProgram_
+#define glCreateShader ::ecvgrasp::internal::gl::glCreateShader_
+#define glDeleteBuffers ::ecvgrasp::internal::gl::glDeleteBuffers_
+#define glDeleteFramebuffers ::ecvgrasp::internal::gl::glDeleteFramebuffers_
+#define glDeleteProgram ::ecvgrasp::internal::gl::glDeleteProgram_
+#define glDeleteRenderbuffers ::ecvgrasp::internal::gl::glDeleteRenderbuffers_
+#define glDeleteShader ::ecvgrasp::internal::gl::glDeleteShader_
+#define glDeleteVertexArrays ::ecvgrasp::internal::gl::glDeleteVertexArrays_
+#define glDepthFunc ::ecvgrasp::internal::gl::glDepthFunc_
+#define glDepthMask ::ecvgrasp::internal::gl::glDepthMask_
+#define glDisable ::ecvgrasp::internal::gl::glDisable_
+#define glDrawArrays ::ecvgrasp::internal::gl::glDrawArrays_
+#define glEnable ::ecvgrasp::internal::gl::glEnable_
+#define glEnableVertexAttribArray ::ecvgrasp::internal::gl::glEnableVertexAttribArray_
+#define glFramebufferRenderbuffer ::ecvgrasp::internal::gl::glFramebufferRenderbuffer_
+#define glGenBuffers ::ecvgrasp::internal::gl::glGenBuffers_
+#define glGenFramebuffers ::ecvgrasp::internal::gl::glGenFramebuffers_
+#define glGenRenderbuffers ::ecvgrasp::internal::gl::glGenRenderbuffers_
+#define glGenVertexArrays ::ecvgrasp::internal::gl::glGenVertexArrays_
+#define glGetError ::ecvgrasp::internal::gl::glGetError_
+#define glGetIntegerv ::ecvgrasp::internal::gl::glGetIntegerv_
+#define glGetProgramInfoLog ::ecvgrasp::internal::gl::glGetProgramInfoLog_
+#define glGetProgramiv ::ecvgrasp::internal::gl::glGetProgramiv_
+#define glGetShaderInfoLog ::ecvgrasp::internal::gl::glGetShaderInfoLog_
+#define glGetShaderiv ::ecvgrasp::internal::gl::glGetShaderiv_
+#define glGetString ::ecvgrasp::internal::gl::glGetString_
+#define glGetUniformLocation ::ecvgrasp::internal::gl::glGetUniformLocation_
+#define glLinkProgram ::ecvgrasp::internal::gl::glLinkProgram_
+#define glPixelStorei ::ecvgrasp::internal::gl::glPixelStorei_
+#define glReadPixels ::ecvgrasp::internal::gl::glReadPixels_
+#define glRenderbufferStorageMultisample ::ecvgrasp::internal::gl::glRenderbufferStorageMultisample_
+#define glShaderSource ::ecvgrasp::internal::gl::glShaderSource_
+#define glUniform1f ::ecvgrasp::internal::gl::glUniform1f_
+#define glUniform1i ::ecvgrasp::internal::gl::glUniform1i_
+#define glUniform2f ::ecvgrasp::internal::gl::glUniform2f_
+#define glUniformMatrix4fv ::ecvgrasp::internal::gl::glUniformMatrix4fv_
+#define glUseProgram ::ecvgrasp::internal::gl::glUseProgram_
+#define glVertexAttribPointer ::ecvgrasp::internal::gl::glVertexAttribPointer_
+#define glViewport ::ecvgrasp::internal::gl::glViewport_
+// clang-format on
+
 namespace ecvgrasp::internal {
 
 // Throws WorkError("OpenGL: <context>: <error names>") when glGetError reports anything since
