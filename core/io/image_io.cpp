@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -162,32 +163,44 @@ RawSize PnmSize(const std::string& b) {
 }
 
 // libpng, libjpeg and OpenCV itself print their complaints about damaged files on stderr. While
-// an image is decoded, fd 2 points at a temporary file; what was written there is handed back
-// for the error message. Decoding is serialised: fd 2 is process-wide.
+// an image is decoded, fd 2 points at a temporary file, so a good file's warnings do not reach
+// the user and a bad file's complaint can be quoted in the error message. fd 2 is process-wide:
+// decodes that only need it quiet (kShared: both images of a pair at once) share one
+// redirection, counted; one whose complaint is wanted (kExclusive: a failed decode, again) has
+// fd 2 alone, so the first line written is its own.
 class StderrCapture {
  public:
-  StderrCapture() : lock_(Mutex()) {
-    std::fflush(stderr);
-    std::cerr.flush();
-    file_ = std::tmpfile();
-    if (file_ == nullptr) return;
-    saved_ = ::dup(2);
-    if (saved_ < 0 || ::dup2(::fileno(file_), 2) < 0) Restore();
+  enum class Mode { kShared, kExclusive };
+  explicit StderrCapture(Mode mode) : mode_(mode) {
+    Shared& s = State();
+    std::unique_lock<std::mutex> lock(s.mutex);
+    if (mode_ == Mode::kExclusive) {
+      s.idle.wait(lock, [&] { return s.users == 0; });
+      s.exclusive = true;
+    } else {
+      s.idle.wait(lock, [&] { return !s.exclusive; });
+    }
+    if (s.users++ == 0) Redirect(s);
   }
   ~StderrCapture() {
-    Restore();
-    if (file_ != nullptr) std::fclose(file_);
+    Shared& s = State();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    if (--s.users == 0) Restore(s);
+    if (mode_ == Mode::kExclusive) s.exclusive = false;
+    s.idle.notify_all();
   }
   StderrCapture(const StderrCapture&) = delete;
   StderrCapture& operator=(const StderrCapture&) = delete;
 
-  // The first line written since construction (at most 200 characters), trimmed.
+  // The first line written since construction (at most 200 characters), trimmed; kExclusive.
   std::string FirstLine() {
-    if (file_ == nullptr) return "";
+    Shared& s = State();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    if (s.file == nullptr) return "";
     std::fflush(stderr);
     std::cerr.flush();
     std::string text(200, '\0');
-    const ssize_t n = ::pread(::fileno(file_), text.data(), text.size(), 0);
+    const ssize_t n = ::pread(::fileno(s.file), text.data(), text.size(), 0);
     text.resize(n > 0 ? static_cast<size_t>(n) : 0);
     text = text.substr(0, text.find_first_of("\r\n"));
     while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
@@ -195,21 +208,38 @@ class StderrCapture {
   }
 
  private:
-  static std::mutex& Mutex() {
-    static std::mutex m;
-    return m;
+  struct Shared {
+    std::mutex mutex;
+    std::condition_variable idle;
+    int users = 0;  // captures alive; fd 2 is redirected while > 0
+    bool exclusive = false;
+    std::FILE* file = nullptr;
+    int saved = -1;  // the real fd 2, while redirected
+  };
+  static Shared& State() {
+    static Shared s;
+    return s;
   }
-  void Restore() {
-    if (saved_ < 0) return;
+  static void Redirect(Shared& s) {
     std::fflush(stderr);
     std::cerr.flush();
-    ::dup2(saved_, 2);
-    ::close(saved_);
-    saved_ = -1;
+    s.file = std::tmpfile();
+    if (s.file == nullptr) return;
+    s.saved = ::dup(2);
+    if (s.saved < 0 || ::dup2(::fileno(s.file), 2) < 0) Restore(s);
   }
-  std::lock_guard<std::mutex> lock_;
-  std::FILE* file_ = nullptr;
-  int saved_ = -1;
+  static void Restore(Shared& s) {
+    if (s.saved >= 0) {
+      std::fflush(stderr);
+      std::cerr.flush();
+      ::dup2(s.saved, 2);
+      ::close(s.saved);
+      s.saved = -1;
+    }
+    if (s.file != nullptr) std::fclose(s.file);
+    s.file = nullptr;
+  }
+  Mode mode_;
 };
 
 }  // namespace
@@ -255,8 +285,7 @@ cv::Mat DecodeImage(const std::string& bytes, int imread_flags, const std::strin
   const std::string quoted = name.empty() ? "image" : "image '" + name + "'";
   cv::Mat image;
   std::string complaint;
-  {
-    StderrCapture capture;
+  const auto decode = [&] {
     try {
       const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U,
                            const_cast<char*>(bytes.data()));
@@ -265,6 +294,15 @@ cv::Mat DecodeImage(const std::string& bytes, int imread_flags, const std::strin
       complaint = e.what();
       image.release();
     }
+  };
+  {
+    StderrCapture quiet(StderrCapture::Mode::kShared);
+    decode();
+  }
+  if (image.empty() && complaint.empty()) {
+    // Once more with stderr to itself, for the decoder's own words.
+    StderrCapture capture(StderrCapture::Mode::kExclusive);
+    decode();
     if (image.empty() && complaint.empty()) complaint = capture.FirstLine();
   }
   if (image.empty()) {

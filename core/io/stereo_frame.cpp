@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <future>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/common/errors.h"
@@ -47,8 +48,11 @@ StereoFrame ReadRectifiedPair(const fs::path& left, const fs::path& right, const
   }
   StereoFrame frame;
   frame.rig = c.rig;
+  // The two images decode side by side; the left one's error, if any, is the one reported.
+  std::future<cv::Mat> right_image =
+      std::async(std::launch::async, [&] { return ReadColourImage(right, "--right"); });
   frame.left = ReadColourImage(left, "--left");
-  frame.right = ReadColourImage(right, "--right");
+  frame.right = right_image.get();
   CheckPairMatchesCalibration(frame.left, frame.right, frame.rig, left, right);
   return frame;
 }
