@@ -414,7 +414,9 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
       }
     }
   });
-  cv::Mat out_a, out_b;
+  // (even + i odd_x) replaces its spectrum in place, as above.
+  cv::Mat& out_a = spec_a;
+  cv::Mat out_b;
   cv::idft(spec_a, out_a, cv::DFT_SCALE);
   cv::idft(spec_b, out_b, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);  // conjugate-symmetric input
 
@@ -448,8 +450,9 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
     }
   });
 
+  // The tensor is blurred in place (OpenCV's separable filter reads through row buffers).
   const cv::Size ksize(0, 0);
-  cv::Mat jxx, jyy, jxy;
+  cv::Mat &jxx = ox2, &jyy = oy2, &jxy = oxy;
   cv::GaussianBlur(ox2, jxx, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
   cv::GaussianBlur(oy2, jyy, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
   cv::GaussianBlur(oxy, jxy, ksize, tensor_sigma, tensor_sigma, cv::BORDER_REFLECT_101);
