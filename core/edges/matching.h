@@ -61,7 +61,7 @@ struct MatchingOptions {
                                     // edge (two samples of one line), not competitors
   double lr_tolerance = 1.0;        // px: left-right consistency of the disparity
   double min_confidence = 0.05;     // [0,1]: segments below it are dropped
-  int min_support = 2;              // segments: neighbours with an agreeing disparity needed
+  int min_support = 3;              // segments: neighbours with an agreeing disparity needed
   double support_radius = 4.0;      // primitive lengths: neighbourhood of the support test
   double support_gradient = 0.25;   // px/px: disparity change allowed per px of distance
 

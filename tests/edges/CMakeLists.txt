@@ -11,9 +11,9 @@ ecvgrasp_test(edges_test
     DemoStanding.TopEdgesOfTheBoxAreCoveredByContours
     # Top edges 0 and 2: facing colours Delta E 24.6 (20 allowed), coplanarity 2.2 deg.
     DemoStanding.OppositeTopEdgesAreCoplanarAndCocoloured
-    # Top edges covered by one contour: 86 / 38 / 68 / 21% (78 / 22 / 39 / 10% before).
+    # Top edges covered by one contour: 86 / 38 / 62 / 21% (78 / 22 / 39 / 10% before).
     DemoLying.TopEdgesOfTheBoxAreCoveredByContours
-    # Top edges 1 and 3: coplanarity 13.5 deg (edges 0 and 2: 0.0 deg, Delta E 1.3, a seed).
+    # Top edges 1 and 3: coplanarity 13.5 deg (edges 0 and 2: 0.1 deg, Delta E 0.4, a seed).
     DemoLying.OppositeTopEdgesAreCoplanarAndCocoloured
     # The can's top rim: the best contour covers 25% of its 104 visible samples.
     DemoDoubleApart.CanRimIsCoveredByOneOfItsContours
@@ -21,7 +21,7 @@ ecvgrasp_test(edges_test
     DemoDoubleApart.TeaBoxTopEdgesAreCoveredByItsOwnContours
     # Tea box top edges 0 and 2: facing colours Delta E 67.1; edges 1 and 3: one contour covers both.
     DemoDoubleApart.TeaBoxOppositeTopEdgesAreCoplanarAndCocoloured
-    # 195 contours: 8 on the saltbox, 15 on the tea box. Saltbox top edges: 70 / 14 / 0 / 54%.
+    # 192 contours: 8 on the saltbox, 15 on the tea box. Saltbox top edges: 70 / 14 / 0 / 54%.
     DemoDoubleTouching.SaltboxTopEdgesAreCoveredByItsOwnContours
     # Tea box top edges (3 visible): 63 / 11 / 72%.
     DemoDoubleTouching.TeaBoxTopEdgesAreCoveredByItsOwnContours

@@ -36,11 +36,10 @@ ecvgrasp_test(scale_test
     Boxes/ScaleSuite.TableIsOneSurface/boxes_3m_640x480
     # Median texlet depth error 26.2 mm = 0.87% of 3 m (640x480).
     Boxes/ScaleSuite.MedianTexletDepthErrorUnderHalfAPercent/boxes_3m_640x480
-    # Median segment depth error 10.6 mm = 0.53% of 2 m, 45.9 mm = 1.53% of 3 m (640x480); 0.65% and
-    # 1.65% before primitives were placed on their fitted line. Most segments are on the table's
-    # wood, whose 8 mm rings are 2.2 px (2 m) and 1.5 px (3 m) apart: a quarter of them are
-    # matched a ring off.
-    Boxes/ScaleSuite.MedianSegmentDepthErrorUnderHalfAPercent/boxes_2m_640x480
+    # Median segment depth error 44.9 mm = 1.50% of 3 m (640x480; 1.65% before primitives were
+    # placed on their fitted line, 1.53% before matching.min_support 2 -> 3). Most segments are
+    # on the table's wood, whose 8 mm rings are 1.5 px apart there: a quarter of them are matched
+    # a ring off. 2 m passes: 0.65 -> 0.53 -> 0.47%.
     Boxes/ScaleSuite.MedianSegmentDepthErrorUnderHalfAPercent/boxes_3m_640x480
     # The board's best surface holds 51.6% of its 2031 texlets (40.4% before the allowance;
     # surfaces.noise_sigmas = 2 gives 94.6% but joins box faces with the table).
