@@ -3,10 +3,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
+#include <exception>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "core/common/errors.h"
 #include "core/io/read_file.h"
@@ -53,9 +59,42 @@ void WriteTextFile(const std::filesystem::path& file, const std::string& text) {
 }
 
 void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& j, JsonLayout layout) {
-  std::string text = j.dump(layout == JsonLayout::kCompact ? -1 : 1);
-  text.push_back('\n');
-  WriteTextFile(file, text);
+  if (layout != JsonLayout::kCompact || !j.is_object() || j.size() < 2) {
+    std::string text = j.dump(layout == JsonLayout::kCompact ? -1 : 1);
+    text.push_back('\n');
+    WriteTextFile(file, text);
+    return;
+  }
+  // A compact object's members dumped side by side (hierarchy.json: the branches' lists):
+  // {"key":value,...} in key order is exactly what dump(-1) writes.
+  std::vector<nlohmann::json::const_iterator> members;
+  for (auto it = j.cbegin(); it != j.cend(); ++it) members.push_back(it);
+  std::vector<std::string> parts(members.size());
+  std::atomic<size_t> next{0};
+  std::exception_ptr failed;
+  std::mutex failed_mutex;
+  const auto work = [&] {
+    for (size_t i; (i = next++) < members.size();) {
+      try {
+        parts[i] = nlohmann::json(members[i].key()).dump() + ":" + members[i].value().dump();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failed_mutex);
+        if (!failed) failed = std::current_exception();
+      }
+    }
+  };
+  const size_t helpers =
+      std::min<size_t>(members.size(), std::max(1u, std::thread::hardware_concurrency())) - 1;
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  if (failed) std::rethrow_exception(failed);
+  std::ofstream out(file, std::ios::binary);
+  for (size_t i = 0; i < parts.size(); ++i) out << (i == 0 ? '{' : ',') << parts[i];
+  out << "}\n";
+  out.close();
+  if (!out) throw WorkError(fmt::format("{}: cannot write file", file.string()));
 }
 
 }  // namespace ecvgrasp
