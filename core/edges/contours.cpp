@@ -118,6 +118,16 @@ void ContourOptions::Check() const {
   if (refine_half_window < 0 || refine_half_window > 50) {
     fail("refine_half_window", "must be in [0, 50] segments");
   }
+  if (!(bridge_max_distance >= 0 && bridge_max_distance <= 40)) {
+    fail("bridge_max_distance", "must be in [0, 40] segment lengths");
+  }
+  if (!(bridge_max_angle > 0 && bridge_max_angle <= 30)) {
+    fail("bridge_max_angle", "must be in (0, 30] deg");
+  }
+  if (!(bridge_min_step > 0)) fail("bridge_min_step", "must be > 0");
+  if (!(bridge_min_evidence >= 0 && bridge_min_evidence <= 1)) {
+    fail("bridge_min_evidence", "must be in [0, 1]");
+  }
 }
 
 std::vector<Eigen::Vector3d> SimplifyPolyline(const std::vector<Eigen::Vector3d>& points,

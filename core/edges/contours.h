@@ -54,6 +54,15 @@ struct ContourOptions {
   double polyline_tolerance = 0.3;     // segment lengths: Douglas-Peucker tolerance
   int refine_half_window = 3;          // segments: contour neighbours on each side whose
                                        // positions re-estimate a segment's direction (0 = off)
+  // Bridges across print (core/edges/contour_bridges.h): two segments on one straight line in
+  // the left image, up to bridge_max_distance apart, get bridge segments at every primitive
+  // length of the gap that both images confirm. Off by default: at 16 the demo's standing
+  // saltbox's top edges are 81 / 94 / 62 / 78% covered, but three passing checks regress
+  // (README.md, "Known limits", DemoStandingBridged).
+  double bridge_max_distance = 0.0;   // segment lengths (3D distance); 0 = no bridges
+  double bridge_max_angle = 8.0;      // deg: each 2D tangent vs the connecting vector
+  double bridge_min_step = 10.0;      // Delta E: colour step across the line, in each image
+  double bridge_min_evidence = 0.75;  // of the gap's positions confirmed, or no bridge
 
   template <class V>
   void Visit(V&& v) {
@@ -69,6 +78,14 @@ struct ContourOptions {
     v("polyline_tolerance", polyline_tolerance, "segment lengths: polyline tolerance; in (0, inf)");
     v("refine_half_window", refine_half_window,
       "segments: direction refinement half window (0 = off); in [0, 50]");
+    v("bridge_max_distance", bridge_max_distance,
+      "segment lengths: farthest pair bridged across a gap (0 = no bridges); in [0, 40]");
+    v("bridge_max_angle", bridge_max_angle,
+      "deg: bridged pair's 2D tangents vs the connecting vector; in (0, 30]");
+    v("bridge_min_step", bridge_min_step,
+      "Delta E: colour step across a bridge position, in each image; in (0, inf)");
+    v("bridge_min_evidence", bridge_min_evidence,
+      "fraction: of a gap's positions confirmed for its bridge; in [0, 1]");
   }
   void Check() const;  // throws InputError("--set", "contours.<field>", ...)
 };

@@ -11,6 +11,7 @@
 #include "core/common/errors.h"
 #include "core/common/timer.h"
 #include "core/common/units.h"
+#include "core/edges/contour_bridges.h"
 #include "core/io/json_file.h"
 
 namespace ecvgrasp {
@@ -89,6 +90,14 @@ EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions
   timer.Done("primitives");
   r.segments = MatchPrimitives(r.left, r.right, frame.rig, options.matching);
   timer.Done("matching");
+  {
+    const double offset =
+        std::max(1.0, options.primitives.colour_offset * options.primitives.Scale(frame.left.cols));
+    std::vector<LineSegment3D> bridges =
+        BridgeContourGaps(frame, r.segments, options.contours, offset);
+    r.segments.insert(r.segments.end(), bridges.begin(), bridges.end());
+    timer.Done("bridges");
+  }
   std::vector<std::array<int, 2>> chain_links;
   r.contours = BuildContours(r.segments, options.contours,
                              options.edge_links.record ? &chain_links : nullptr);

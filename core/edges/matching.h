@@ -27,8 +27,10 @@ struct LineSegment3D {
   double length = 0;            // m, the 2D segment length back-projected at the segment's depth
   double disparity = 0;         // px, u_left - u_right at the left primitive's row
   double confidence = 0;        // [0, 1]
-  int left_index = -1;          // index into the left primitives
-  int right_index = -1;         // index into the right primitives
+  // Indices into the left and right primitives; both -1 for a bridge segment, a position on
+  // an outline between two matched segments that both images confirm (contour_bridges.h).
+  int left_index = -1;
+  int right_index = -1;
   Eigen::Vector3f colour_left = Eigen::Vector3f::Zero();    // linear RGB, left primitive's sides
   Eigen::Vector3f colour_middle = Eigen::Vector3f::Zero();  // (mean of both images' samples)
   Eigen::Vector3f colour_right = Eigen::Vector3f::Zero();

@@ -55,6 +55,7 @@ void RelationOptions::Check() const {
   if (!(min_distance >= 0)) fail("min_distance", "must be >= 0 m");
   if (!(max_distance > min_distance)) fail("max_distance", "must be > min_distance");
   if (!(table_distance >= 0)) fail("table_distance", "must be >= 0 m");
+  if (!(table_fraction > 0 && table_fraction <= 1)) fail("table_fraction", "must be in (0, 1]");
 }
 
 ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig& rig,
@@ -92,10 +93,11 @@ std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
   if (rig.table_plane_in_cam) {
     const Eigen::Vector4d& plane = *rig.table_plane_in_cam;
     for (size_t i = 0; i < contours.size(); ++i) {
-      on_table[i] = std::all_of(
+      const auto near = std::count_if(
           contours[i].points.begin(), contours[i].points.end(), [&](const Eigen::Vector3d& p) {
             return plane.head<3>().dot(p) + plane.w() <= options.table_distance;
           });
+      on_table[i] = near >= options.table_fraction * static_cast<double>(contours[i].points.size());
     }
   }
   std::vector<ContourPair> out;

@@ -17,9 +17,10 @@ struct ContourPair {
   double coplanarity_angle = 0;  // rad, between the two planes spanned with the joining vector
   double colour_distance = 0;    // Delta E between the sides that face each other
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit common plane normal, towards camera
-  // A contour of the pair lies on the table plane (every point within table_distance): kept for
-  // display, never a grasp seed (DESIGN section 5, "Table"). Most pairs of a textured table
-  // are of this kind, and so are the chance alignments of a table line with an object edge.
+  // A contour of the pair lies on the table plane (table_fraction of its points within
+  // table_distance): kept for display, never a grasp seed (DESIGN section 5, "Table"). Most
+  // pairs of a textured table are of this kind, and so are the chance alignments of a table
+  // line with an object edge.
   bool on_table = false;
 
   bool operator==(const ContourPair& o) const;
@@ -34,6 +35,10 @@ struct RelationOptions {
   double min_distance = 0.01;           // m: between contour centres
   double max_distance = 0.30;           // m: between contour centres (beyond any hand span)
   double table_distance = 0.01;         // m: a contour this close to the table plane is on it
+  // of a contour's points within table_distance for it to be on the table (1: every point).
+  // Below 1 a table contour with one mismatched segment above the plane (a depth outlier) is
+  // still the table's; 0.8 goes with contour bridges (ContourOptions::bridge_max_distance).
+  double table_fraction = 1.0;
 
   template <class V>
   void Visit(V&& v) {
@@ -46,6 +51,8 @@ struct RelationOptions {
       "m: maximum distance between contour centres; in (min_distance, inf)");
     v("table_distance", table_distance,
       "m: contours within it of the table plane are on it; in [0, inf)");
+    v("table_fraction", table_fraction,
+      "fraction: of a contour's points within table_distance for it to be on it; in (0, 1]");
   }
   void Check() const;  // throws InputError("--set", "relations.<field>", ...)
 };

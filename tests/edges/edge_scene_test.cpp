@@ -81,13 +81,14 @@ TEST_F(EdgeScene, SegmentDepthMedianErrorAtMost2mm) {
   const cv::Mat& depth = frame_->gt.depth;
   std::vector<double> errors, smooth_errors;
   for (const LineSegment3D& s : result_->segments) {
-    const EdgePrimitive2D& p = result_->left[s.left_index];
+    // The left primitive's position (a bridge segment's own position, contour_bridges.h).
+    const Eigen::Vector2d& position = s.position_left;
     errors.push_back(
-        NearestSurfaceDepthError(depth, p.position.x(), p.position.y(), s.position.z(), 1));
+        NearestSurfaceDepthError(depth, position.x(), position.y(), s.position.z(), 1));
     // Where the surface is continuous around the primitive (creases, texture edges), the
     // bilinear ground truth at the sub-pixel position itself is a fair reference.
-    const int x = static_cast<int>(std::floor(p.position.x()));
-    const int y = static_cast<int>(std::floor(p.position.y()));
+    const int x = static_cast<int>(std::floor(position.x()));
+    const int y = static_cast<int>(std::floor(position.y()));
     double lo = 1e9, hi = 0;
     for (int dv = -1; dv <= 2; ++dv) {
       for (int du = -1; du <= 2; ++du) {
@@ -98,7 +99,7 @@ TEST_F(EdgeScene, SegmentDepthMedianErrorAtMost2mm) {
       }
     }
     if (lo > 0 && hi - lo < 0.004) {
-      const double fx = p.position.x() - x, fy = p.position.y() - y;
+      const double fx = position.x() - x, fy = position.y() - y;
       const double z =
           (1 - fy) * ((1 - fx) * depth.at<float>(y, x) + fx * depth.at<float>(y, x + 1)) +
           fy * ((1 - fx) * depth.at<float>(y + 1, x) + fx * depth.at<float>(y + 1, x + 1));

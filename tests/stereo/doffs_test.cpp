@@ -43,7 +43,8 @@ Features Extract(const StereoFrame& frame) {
     f.texlets[{t.grid_row, t.grid_col}] = {t.position, t.normal};
   }
   for (const LineSegment3D& s : RunEdgeBranch(frame, EdgeBranchOptions{}).segments) {
-    f.segments[s.left_index] = {s.position, s.direction_stereo};
+    // Matched segments, by left primitive (bridge segments have none: contour_bridges.h).
+    if (s.left_index >= 0) f.segments[s.left_index] = {s.position, s.direction_stereo};
   }
   return f;
 }
