@@ -88,7 +88,11 @@ SurflingLinkTest TestSurflingLink(const Surfling& a, const Surfling& b, const He
   const Eigen::Vector3d n_mean = (a.normal + b.normal).normalized();
   const double lever2 = (d - n_mean.dot(d) * n_mean).squaredNorm();
   const double na2 = a.normal_sigma * a.normal_sigma, nb2 = b.normal_sigma * b.normal_sigma;
-  const double angle_deg = BeyondNoise(angle, k * std::sqrt(na2 + nb2)) * kRadToDeg;
+  // The angle's allowance is at most max_normal_angle_deg itself (a limit of at most 1.41 times
+  // the option), as for texlet links: folds between faces stay cut however noisy the normals.
+  const double angle_deg =
+      BeyondNoise(angle, std::min(k * std::sqrt(na2 + nb2), o.max_normal_angle_deg * kDegToRad)) *
+      kRadToDeg;
   const double plane_a = BeyondNoise(dist_a, k * std::sqrt(centre_var + lever2 * na2)) / spacing_a;
   const double plane_b = BeyondNoise(dist_b, k * std::sqrt(centre_var + lever2 * nb2)) / spacing_b;
   const double step_s =

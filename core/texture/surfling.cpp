@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -33,6 +34,9 @@ void SurflingOptions::Check() const {
                                        min_texlets, max_texlets, target_texlets));
   }
   if (kmeans_iterations < 1) fail("kmeans_iterations", "must be >= 1");
+  if (!(fold_split_sigmas >= 0 && std::isfinite(fold_split_sigmas))) {
+    fail("fold_split_sigmas", fmt::format("must be >= 0, got {}", fold_split_sigmas));
+  }
 }
 
 bool Surfling::operator==(const Surfling& o) const {
@@ -58,7 +62,8 @@ namespace {
 
 using Cluster = std::vector<int>;  // indices into the pool's point list
 
-constexpr int kChunkSurflings = 16;  // surflings per k-means chunk of a large pool
+constexpr int kChunkSurflings = 16;         // surflings per k-means chunk of a large pool
+constexpr double kFoldFloorSpacings = 0.1;  // least RMS plane distance of a straddling cluster
 
 Eigen::Vector3d Mean(const std::vector<Eigen::Vector3d>& pts, const Cluster& c) {
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
@@ -190,6 +195,76 @@ std::vector<Cluster> EnforceSizes(const std::vector<Eigen::Vector3d>& pts,
   return out;
 }
 
+// A cluster that straddles a fold (texlets of two faces pooled through a chain of tilted
+// texlets at the edge) lies on no plane: its fit's RMS distance is well above its texlets' depth
+// noise (fold_split_sigmas of it, and at least kFoldFloorSpacings grid spacings: on the test
+// scenes a planar cluster's RMS is under 0.05 spacings, a straddling one's 0.1-0.45). Such a
+// cluster is split in two by 2-means on the texlets' normals (seeded with its two
+// most different normals); a part under min_size leaves its texlets in no surfling.
+std::vector<Cluster> SplitAtFolds(const std::vector<Texlet>& texlets,
+                                  const std::vector<int>& members,
+                                  const std::vector<Eigen::Vector3d>& pts,
+                                  std::vector<Cluster> clusters, const HexGrid& grid,
+                                  const StereoRig& rig, double sigmas, int min_size) {
+  std::vector<Cluster> out;
+  for (Cluster& c : clusters) {
+    std::vector<Eigen::Vector3d> p;
+    double depth_var = 0;
+    for (int i : c) {
+      p.push_back(pts[i]);
+      depth_var += std::pow(texlets[members[i]].depth_sigma, 2);
+    }
+    depth_var /= static_cast<double>(c.size());
+    const PlaneFit fit = FitPlane(p);
+    const double spacing = GridSpacingAt(grid, rig, fit.centroid.z());
+    const double rms = fit.valid ? std::sqrt(std::max(0.0, fit.eigenvalues(0))) : 0;
+    const bool straddles =
+        fit.valid && rms > sigmas * std::sqrt(depth_var) && rms > kFoldFloorSpacings * spacing;
+    if (!straddles) {
+      out.push_back(std::move(c));
+      continue;
+    }
+    // Seeds: the two most different normals.
+    size_t sa = 0, sb = 0;
+    double lowest = 2;
+    for (size_t x = 0; x < c.size(); ++x) {
+      for (size_t y = x + 1; y < c.size(); ++y) {
+        const double d = texlets[members[c[x]]].normal.dot(texlets[members[c[y]]].normal);
+        if (d < lowest) {
+          lowest = d;
+          sa = x;
+          sb = y;
+        }
+      }
+    }
+    Eigen::Vector3d na = texlets[members[c[sa]]].normal, nb = texlets[members[c[sb]]].normal;
+    Cluster a, b;
+    for (int it = 0; it < 10; ++it) {
+      a.clear();
+      b.clear();
+      Eigen::Vector3d ma = Eigen::Vector3d::Zero(), mb = Eigen::Vector3d::Zero();
+      for (int i : c) {
+        const Eigen::Vector3d& n = texlets[members[i]].normal;
+        if (n.dot(na) >= n.dot(nb)) {
+          a.push_back(i);
+          ma += n;
+        } else {
+          b.push_back(i);
+          mb += n;
+        }
+      }
+      if (a.empty() || b.empty()) break;
+      na = ma.normalized();
+      nb = mb.normalized();
+    }
+    for (Cluster* part : {&a, &b}) {
+      if (static_cast<int>(part->size()) >= min_size) out.push_back(std::move(*part));
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 Surfling FitSurfling(const std::vector<Texlet>& texlets, const std::vector<int>& members,
                      const HexGrid& grid, const StereoRig& rig) {
   Surfling s;
@@ -255,6 +330,48 @@ Surfling FitSurfling(const std::vector<Texlet>& texlets, const std::vector<int>&
   return s;
 }
 
+// Each pool smaller than min_size joins the neighbouring pool it shares the most 3D links with
+// (ties: the smallest colour difference across a link, then the smaller root), in rounds until
+// no small pool has a link out of it. A printed letter is linked mostly to the face around it; a
+// stray texlet at a box's bottom edge mostly to the table. Deterministic: every round decides
+// from the pools as they were at its start.
+void JoinSmallPools(const std::vector<Texlet>& texlets, const std::vector<Eigen::Vector3f>& lab,
+                    int min_size, internal::UnionFind& pools) {
+  const int n = static_cast<int>(texlets.size());
+  struct Out {
+    int links = 0;
+    float delta_e = std::numeric_limits<float>::max();
+  };
+  for (;;) {
+    // Per small pool (by root), per neighbouring pool (by root): links and the closest colour.
+    std::map<std::pair<int, int>, Out> out;
+    for (int i = 0; i < n; ++i) {
+      const int r = pools.Find(i);
+      if (pools.Size(r) >= min_size) continue;
+      for (TexletId j : texlets[i].neighbours) {
+        const int q = pools.Find(j.value);
+        if (q == r) continue;
+        Out& o = out[{r, q}];
+        ++o.links;
+        o.delta_e = std::min(o.delta_e, (lab[i] - lab[j.value]).norm());
+      }
+    }
+    std::vector<std::pair<int, int>> joins;  // (small root, chosen neighbour root)
+    for (auto it = out.begin(); it != out.end();) {
+      const int r = it->first.first;
+      auto best = it;
+      for (; it != out.end() && it->first.first == r; ++it) {
+        const Out& o = it->second;
+        const Out& b = best->second;
+        if (o.links > b.links || (o.links == b.links && o.delta_e < b.delta_e)) best = it;
+      }
+      joins.push_back(best->first);
+    }
+    if (joins.empty()) return;
+    for (const auto& [a, b] : joins) pools.Union(a, b);
+  }
+}
+
 }  // namespace
 
 std::vector<Surfling> BuildSurflings(std::vector<Texlet>& texlets, const HexGrid& grid,
@@ -271,6 +388,7 @@ std::vector<Surfling> BuildSurflings(std::vector<Texlet>& texlets, const HexGrid
       }
     }
   }
+  if (options.join_small_pools) JoinSmallPools(texlets, lab, options.min_texlets, pools);
   std::mt19937 rng(static_cast<std::mt19937::result_type>(options.seed));
   std::vector<Surfling> surflings;
   for (Texlet& t : texlets) t.surfling = SurflingId();
@@ -313,6 +431,10 @@ std::vector<Surfling> BuildSurflings(std::vector<Texlet>& texlets, const HexGrid
       }
     }
     clusters = EnforceSizes(pts, std::move(clusters), options.min_texlets, options.max_texlets);
+    if (options.fold_split_sigmas > 0) {
+      clusters = SplitAtFolds(texlets, members, pts, std::move(clusters), grid, rig,
+                              options.fold_split_sigmas, options.min_texlets);
+    }
     for (const Cluster& c : clusters) {
       std::vector<int> ids;
       for (int i : c) ids.push_back(members[i]);

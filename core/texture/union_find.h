@@ -28,6 +28,7 @@ class UnionFind {
     parent_[b] = a;
     size_[a] += size_[b];
   }
+  int Size(int x) { return size_[Find(x)]; }
   // Groups in the order of their smallest member; members ascending.
   std::vector<std::vector<int>> Groups() {
     const int n = static_cast<int>(parent_.size());
