@@ -455,7 +455,7 @@ function ecvLayerFile(id) {
     var text = 'segments ' + r[0] + '–' + r[1] + ': ' + f;
     if (f === 'distance') {
       var gapAngle = Math.max(r[5], r[6]);
-      text += ' ' + fmt(r[4], 2) + ' segment lengths > ' + lt.distance.option + ' = ' + lt.distance.value +
+      text += ' ' + fmt(r[4], 2) + ' segment lengths beyond the depth noise > ' + lt.distance.option + ' = ' + lt.distance.value +
               ', not straight enough to bridge a gap (' + fmt(gapAngle, 1) + ' deg > ' + lt.gap.angle.option + ' = ' + lt.gap.angle.value + ')';
     } else if (f === 'angle') {
       text += ' ' + fmt(r[5], 1) + ' deg > ' + lt.angle.option + ' = ' + lt.angle.value;

@@ -204,6 +204,10 @@ std::vector<LineSegment3D> BridgeContourGaps(const StereoFrame& frame,
         s.length = step * position.z() / cam.fx;
         s.disparity = disparity;
         s.confidence = std::min(a.confidence, b.confidence);
+        // The ends' depth noise at this depth (sigma_Z grows as Z^2).
+        s.depth_sigma = std::max(a.depth_sigma / (a.position.z() * a.position.z()),
+                                 b.depth_sigma / (b.position.z() * b.position.z())) *
+                        position.z() * position.z();
         s.colour_left = 0.5f * (l.left + r.left);
         s.colour_middle = 0.5f * (l.middle + r.middle);
         s.colour_right = 0.5f * (l.right + r.right);

@@ -128,6 +128,7 @@ void ContourOptions::Check() const {
   if (!(bridge_min_evidence >= 0 && bridge_min_evidence <= 1)) {
     fail("bridge_min_evidence", "must be in [0, 1]");
   }
+  if (!(noise_sigmas >= 0 && noise_sigmas <= 10)) fail("noise_sigmas", "must be in [0, 10]");
 }
 
 std::vector<Eigen::Vector3d> SimplifyPolyline(const std::vector<Eigen::Vector3d>& points,
@@ -141,6 +142,16 @@ std::vector<Eigen::Vector3d> SimplifyPolyline(const std::vector<Eigen::Vector3d>
     if (keep[i]) out.push_back(points[i]);
   }
   return out;
+}
+
+double ContourLinkReach(const std::vector<LineSegment3D>& segments, const ContourOptions& options) {
+  double max_len = 0, max_sigma = 0;
+  for (const auto& s : segments) {
+    max_len = std::max(max_len, s.length);
+    max_sigma = std::max(max_sigma, s.depth_sigma);
+  }
+  return std::hypot(std::max(options.max_link_distance, options.max_gap_distance) * max_len,
+                    options.noise_sigmas * std::sqrt(2.0) * max_sigma);
 }
 
 ContourLinkTest TestContourLink(const LineSegment3D& a, const LineSegment3D& b,
@@ -157,12 +168,16 @@ ContourLinkTest TestContourLink(const LineSegment3D& a, const LineSegment3D& b,
   const double max_gap_angle = options.max_gap_angle * kDegToRad;
   const Eigen::Vector2d ta(std::cos(a.orientation_left), std::sin(a.orientation_left));
   const double longer = std::max(a.length, b.length);
-  const double radius = options.max_link_distance * longer;
-  const double gap_radius = options.max_gap_distance * longer;
+  const double noise = options.noise_sigmas * std::hypot(a.depth_sigma, b.depth_sigma);
+  const double radius = std::hypot(options.max_link_distance * longer, noise);
+  // A gap link needs a gap radius (max_gap_distance 0 turns them off).
+  const double gap_radius =
+      options.max_gap_distance > 0 ? std::hypot(options.max_gap_distance * longer, noise) : 0;
   const double dist = (b.position - a.position).norm();
-  m.distance = longer > 0 ? dist / longer : 0;
+  m.distance = longer > 0 ? std::sqrt(std::max(0.0, dist * dist - noise * noise)) / longer : 0;
   m.distance_m = dist;
   m.radius_m = radius;
+  m.noise_m = noise;
   if (dist > std::max(radius, gap_radius)) return ContourLinkTest::kFar;
   if (dist < 1e-9) return ContourLinkTest::kCoincident;
   m.gap = dist > radius;
@@ -217,8 +232,7 @@ std::vector<Contour> BuildContours(const std::vector<LineSegment3D>& segments,
     int i, end_i, j, end_j;
   };
   std::vector<Candidate> links;
-  const Grid grid(segments,
-                  std::max(options.max_link_distance, options.max_gap_distance) * max_len);
+  const Grid grid(segments, ContourLinkReach(segments, options));
   for (int i = 0; i < n; ++i) {
     grid.ForNear(segments[i].position, [&](int j) {
       if (j <= i) return;  // each pair once

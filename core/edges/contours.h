@@ -63,6 +63,11 @@ struct ContourOptions {
   double bridge_max_angle = 8.0;      // deg: each 2D tangent vs the connecting vector
   double bridge_min_step = 10.0;      // Delta E: colour step across the line, in each image
   double bridge_min_evidence = 0.75;  // of the gap's positions confirmed, or no bridge
+  // The link and gap radii widen, in quadrature, by this many of the two segments' depth noise
+  // (LineSegment3D::depth_sigma, sqrt(sa^2 + sb^2)): far away the depth noise outgrows the
+  // segment length (at 3 m and 640 px, 14 mm against a 19 mm segment), and collinear samples
+  // of one edge would otherwise part. Near by it changes nothing (0.3 mm against 4 mm).
+  double noise_sigmas = 3.0;
 
   template <class V>
   void Visit(V&& v) {
@@ -86,15 +91,21 @@ struct ContourOptions {
       "Delta E: colour step across a bridge position, in each image; in (0, inf)");
     v("bridge_min_evidence", bridge_min_evidence,
       "fraction: of a gap's positions confirmed for its bridge; in [0, 1]");
+    v("noise_sigmas", noise_sigmas,
+      "depth sigmas: link radii widened by the segments' depth noise (0 = off); in [0, 10]");
   }
   void Check() const;  // throws InputError("--set", "contours.<field>", ...)
 };
 
 // What a candidate link between two segments is decided on (BuildContours).
 struct ContourLinkMeasure {
-  double distance = 0;       // segment lengths: 3D distance / the longer segment's length
+  // segment lengths: the 3D distance beyond the depth-noise allowance, sqrt(distance_m^2 -
+  // noise_m^2) / the longer segment's length, so it compares with max_link_distance directly
+  double distance = 0;
   double distance_m = 0;     // m: 3D distance
-  double radius_m = 0;       // m: max_link_distance times the longer segment's length
+  double radius_m = 0;       // m: max_link_distance times the longer segment's length,
+                             // widened by noise_m in quadrature
+  double noise_m = 0;        // m: noise_sigmas times sqrt(sa^2 + sb^2) of the depth sigmas
   bool gap = false;          // beyond max_link_distance: only a straight gap link may join them
   double angle_a = 0;        // rad: a's 2D tangent vs the connecting vector (left image)
   double angle_b = 0;        // rad: b's 2D tangent vs the connecting vector
@@ -107,6 +118,9 @@ struct ContourLinkMeasure {
 // the same position in 3D or in the left image; kAngle, kTurn: an angle or the turn above its
 // limit (the gap limits, max_gap_angle, beyond max_link_distance); kColour.
 enum class ContourLinkTest { kPass, kFar, kCoincident, kAngle, kTurn, kColour };
+// m: the farthest apart two of `segments` can be and still be tested (beyond it: kFar), the
+// largest link or gap radius of any pair.
+double ContourLinkReach(const std::vector<LineSegment3D>& segments, const ContourOptions& options);
 // `lab_*`: the segments' side colours in CIELAB. The one decision BuildContours uses.
 ContourLinkTest TestContourLink(const LineSegment3D& a, const LineSegment3D& b,
                                 const Eigen::Vector3f& lab_left_a,

@@ -131,6 +131,7 @@ nlohmann::json EdgeHierarchyToJson(const EdgeBranchResult& r) {
                         {"length", s.length},
                         {"disparity", s.disparity},
                         {"confidence", s.confidence},
+                        {"depth_sigma", s.depth_sigma},
                         {"phase", s.phase},
                         {"left_primitive", s.left_index},
                         {"right_primitive", s.right_index},

@@ -123,16 +123,13 @@ EdgeLinkDecisions RecordEdgeLinkDecisions(const std::vector<LineSegment3D>& segm
            (chain_links[i][0] == j || chain_links[i][1] == j);
   };
   std::vector<Eigen::Vector3f> lab_l(n), lab_r(n);
-  double max_len = 0;
   for (int i = 0; i < n; ++i) {
     lab_l[i] = LinearRgbToLab(segments[i].colour_left);
     lab_r[i] = LinearRgbToLab(segments[i].colour_right);
-    max_len = std::max(max_len, segments[i].length);
   }
   // Every pair within reach: sorted by x, a pair farther apart in x than the largest reach is
   // beyond it.
-  const double reach =
-      std::max(contour_options.max_link_distance, contour_options.max_gap_distance) * max_len;
+  const double reach = ContourLinkReach(segments, contour_options);
   std::vector<int> by_x(n);
   std::iota(by_x.begin(), by_x.end(), 0);
   std::sort(by_x.begin(), by_x.end(),
@@ -210,6 +207,7 @@ nlohmann::json EdgeLinkDecisionsToJson(const EdgeLinkDecisions& d) {
   nlohmann::json link_thresholds = {
       {"distance",
        Threshold("contours.max_link_distance", co.max_link_distance, "segment lengths")},
+      {"depth noise", Threshold("contours.noise_sigmas", co.noise_sigmas, "depth sigmas")},
       {"angle", Threshold("contours.max_link_angle", co.max_link_angle, "deg")},
       {"direction change",
        Threshold("contours.max_direction_change", co.max_direction_change, "deg")},
@@ -252,8 +250,9 @@ nlohmann::json EdgeLinkDecisionsToJson(const EdgeLinkDecisions& d) {
       {"contour_links",
        {{"about",
          "every pair of 3D line segments within max(contours.max_link_distance, "
-         "max_gap_distance) segment lengths; indices into hierarchy.json's segments3d; gap 1: "
-         "beyond max_link_distance, where only a straight link (max_gap_angle) may join"},
+         "max_gap_distance) segment lengths, widened in quadrature by contours.noise_sigmas of "
+         "the pair's depth_sigma; indices into hierarchy.json's segments3d; gap 1: beyond the "
+         "link radius, where only a straight link (max_gap_angle) may join"},
         {"fates", Fates<kContourLinkFates, ContourLinkFate>()},
         {"thresholds", link_thresholds},
         {"counts", Counts<kContourLinkFates, ContourLinkFate>(

@@ -218,7 +218,7 @@ bool LineSegment3D::operator==(const LineSegment3D& o) const {
          orientation_left == o.orientation_left && length == o.length && disparity == o.disparity &&
          confidence == o.confidence && left_index == o.left_index && right_index == o.right_index &&
          colour_left == o.colour_left && colour_middle == o.colour_middle &&
-         colour_right == o.colour_right && phase == o.phase;
+         colour_right == o.colour_right && phase == o.phase && depth_sigma == o.depth_sigma;
 }
 
 std::ostream& operator<<(std::ostream& os, const LineSegment3D& s) {
@@ -257,6 +257,9 @@ void MatchingOptions::Check() const {
   if (!(support_radius > 0 && support_radius <= 50)) fail("support_radius", "must be in (0, 50]");
   if (!(support_gradient >= 0 && support_gradient <= 2)) {
     fail("support_gradient", "must be in [0, 2] px/px");
+  }
+  if (!(disparity_sigma >= 0 && disparity_sigma <= 5)) {
+    fail("disparity_sigma", "must be in [0, 5] px");
   }
 }
 
@@ -298,6 +301,9 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
     LineSegment3D s;
     s.disparity = fwd.disparity;
     s.position = rig.Triangulate(p.position.x(), p.position.y(), fwd.disparity);
+    // Z = f B / (d + doffs): dZ / dd = Z^2 / (f B).
+    s.depth_sigma =
+        s.position.z() * s.position.z() * options.disparity_sigma / (cam.fx * rig.baseline);
     // Direction: intersection of the planes through each camera centre and its 2D line. Both
     // rectified cameras share their orientation, so plane normals are ray cross products (the
     // right camera's rays through its own principal point).

@@ -35,6 +35,9 @@ struct LineSegment3D {
   Eigen::Vector3f colour_middle = Eigen::Vector3f::Zero();  // (mean of both images' samples)
   Eigen::Vector3f colour_right = Eigen::Vector3f::Zero();
   double phase = 0;  // rad, the left primitive's phase
+  // m: the depth's noise, Z^2 sigma_d / (f B) with sigma_d = matching.disparity_sigma: 0.3 mm
+  // at 0.65 m (1280 px), 14 mm at 3 m (640 px). Contour links allow for it (issue 11).
+  double depth_sigma = 0;
 
   bool operator==(const LineSegment3D& o) const;
 };
@@ -66,6 +69,7 @@ struct MatchingOptions {
   int min_support = 3;              // segments: neighbours with an agreeing disparity needed
   double support_radius = 4.0;      // primitive lengths: neighbourhood of the support test
   double support_gradient = 0.25;   // px/px: disparity change allowed per px of distance
+  double disparity_sigma = 0.1;     // px: a matched segment's disparity noise (depth_sigma)
 
   template <class V>
   void Visit(V&& v) {
@@ -95,6 +99,8 @@ struct MatchingOptions {
       "primitive lengths: support neighbourhood radius; in (0, 50]");
     v("support_gradient", support_gradient,
       "px/px: disparity gradient allowed in the support; in [0, 2]");
+    v("disparity_sigma", disparity_sigma,
+      "px: disparity noise of a matched segment, its depth_sigma; in [0, 5]");
   }
   void Check() const;  // throws InputError("--set", "matching.<field>", ...)
 };

@@ -186,6 +186,65 @@ void SortByFirstSegment(std::vector<Contour>& contours) {
             [&](const Contour& x, const Contour& y) { return first(x) < first(y); });
 }
 
+// At 3 m in a 640 px image a segment is 19 mm long and its depth noise 14 mm (0.1 px of
+// disparity), so where only every third sample of a curved outline (a can's rim; too curved
+// for the straight gap links) is matched, neighbours differ in depth by more than the 86 mm
+// link radius (4.5 lengths) although they are one edge (issue 11). The radius widens by
+// noise_sigmas of the pair's depth noise; a real depth step of 0.3 m between two stretches
+// that continue each other in the image still parts them.
+TEST(BuildContours, FarAwayDepthNoiseDoesNotPartAnEdgeButADepthStepStillDoes) {
+  StereoRig rig;
+  rig.camera.width = 640;
+  rig.camera.height = 480;
+  rig.camera.fx = rig.camera.fy = 550;
+  rig.camera.cx = 320;
+  rig.camera.cy = 240;
+  auto edge = [&](int step_at, double step) {
+    // An arc turning 8 deg (beyond max_gap_angle) every 55 mm, facing the camera 3 m away:
+    // the next but one (110 mm) is beyond even the widened radius (103 mm).
+    const double turn = 8 * kDeg, radius = 0.055 / turn;
+    std::vector<LineSegment3D> segments;
+    for (int i = 0; i < 8; ++i) {
+      const double a = (i - 3.5) * turn;
+      const Eigen::Vector3d at(radius * std::sin(a), radius * (1 - std::cos(a)), 3.0);
+      Append(segments,
+             Line(at, Eigen::Vector3d(std::cos(a), std::sin(a), 0), 1, 0, kGrey, kYellow, rig));
+      LineSegment3D& s = segments.back();
+      const double z = s.position.z();
+      s.length = 3.5 * z / rig.camera.fx;  // the 7 px primitive at 1280, scaled to 640
+      // Along the viewing ray, so the left image sees the same outline: +-40 mm, 2.9 sigmas;
+      // neighbours 97 mm apart.
+      const double dz = (i % 2 ? 0.04 : -0.04) + (i >= step_at ? step : 0.0);
+      s.position *= (z + dz) / z;
+      s.disparity = rig.DisparityFromDepth(s.position.z());
+      s.depth_sigma = s.position.z() * s.position.z() * 0.1 / (rig.camera.fx * rig.baseline);
+    }
+    return segments;
+  };
+  const std::vector<LineSegment3D> noisy = edge(8, 0);
+  ContourLinkMeasure m;
+  const auto lab = [](const Eigen::Vector3f& c) { return LinearRgbToLab(c); };
+  ASSERT_EQ(TestContourLink(noisy[0], noisy[1], lab(kGrey), lab(kYellow), lab(kGrey), lab(kYellow),
+                            ContourOptions{}, &m),
+            ContourLinkTest::kPass);
+  EXPECT_NEAR(m.noise_m, 3 * std::hypot(noisy[0].depth_sigma, noisy[1].depth_sigma), 1e-12);
+  EXPECT_GT(m.distance_m, 4.5 * std::max(noisy[0].length, noisy[1].length));
+  EXPECT_LT(m.distance_m, m.radius_m);
+  std::vector<Contour> contours = BuildContours(noisy, ContourOptions{});
+  ASSERT_EQ(contours.size(), 1u);
+  EXPECT_TRUE(ChainIs(contours[0], 0, 8));
+  // Without the allowance the same edge falls apart.
+  ContourOptions off;
+  off.noise_sigmas = 0;
+  EXPECT_TRUE(BuildContours(noisy, off).empty());
+  // A 0.3 m step behind the fourth segment: two contours of four.
+  contours = BuildContours(edge(4, 0.3), ContourOptions{});
+  ASSERT_EQ(contours.size(), 2u);
+  SortByFirstSegment(contours);
+  EXPECT_TRUE(ChainIs(contours[0], 0, 4));
+  EXPECT_TRUE(ChainIs(contours[1], 4, 4));
+}
+
 // Two straight contours, 8 cm apart along y at 0.6 m, both along x.
 std::vector<Contour> OppositeEdges(const Eigen::Vector3f& inner_a, const Eigen::Vector3f& inner_b,
                                    double tilt_b_deg = 0) {

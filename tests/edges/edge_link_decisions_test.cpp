@@ -74,13 +74,16 @@ TEST_F(EdgeLinks, SegmentLinkCountsAddUpToEveryPairWithinReachAndKeptOnesAreTheC
   const ContourOptions& o = run_->options.contours;
   const auto& segs = h["segments3d"];
   // Independently: every pair of segments within max(max_link_distance, max_gap_distance) times
-  // the longer one's length.
+  // the longer one's length, widened in quadrature by noise_sigmas of their depth sigmas.
   const double reach = std::max(o.max_link_distance, o.max_gap_distance);
   std::set<std::pair<int, int>> within;
   for (size_t i = 0; i < segs.size(); ++i) {
     for (size_t j = i + 1; j < segs.size(); ++j) {
       const double len = std::max(segs[i]["length"].get<double>(), segs[j]["length"].get<double>());
-      if ((Vec(segs[i]["position"]) - Vec(segs[j]["position"])).norm() <= reach * len) {
+      const double noise = o.noise_sigmas * std::hypot(segs[i]["depth_sigma"].get<double>(),
+                                                       segs[j]["depth_sigma"].get<double>());
+      if ((Vec(segs[i]["position"]) - Vec(segs[j]["position"])).norm() <=
+          std::hypot(reach * len, noise)) {
         within.insert({static_cast<int>(i), static_cast<int>(j)});
       }
     }
