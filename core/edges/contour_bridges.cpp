@@ -7,32 +7,11 @@
 #include <unordered_map>
 
 #include "core/common/units.h"
+#include "core/edges/primitives.h"
 #include "core/geometry/colour.h"
 
 namespace ecvgrasp {
 namespace {
-
-// Linear RGB of an 8-bit sRGB BGR image, bilinear, clamped at the border.
-Eigen::Vector3f Sample(const cv::Mat& bgr, const float* lut, const Eigen::Vector2d& p) {
-  const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
-  const int xa = std::clamp(x0, 0, bgr.cols - 1), xb = std::clamp(x0 + 1, 0, bgr.cols - 1);
-  const int ya = std::clamp(y0, 0, bgr.rows - 1), yb = std::clamp(y0 + 1, 0, bgr.rows - 1);
-  const float fx = static_cast<float>(p.x() - x0), fy = static_cast<float>(p.y() - y0);
-  auto at = [&](int r, int c) {
-    const cv::Vec3b v = bgr.at<cv::Vec3b>(r, c);
-    return Eigen::Vector3f(lut[v[2]], lut[v[1]], lut[v[0]]);
-  };
-  return (1 - fy) * ((1 - fx) * at(ya, xa) + fx * at(ya, xb)) +
-         fy * ((1 - fx) * at(yb, xa) + fx * at(yb, xb));
-}
-
-// Mean of three samples along the tangent around `centre` (as the primitives' colours).
-Eigen::Vector3f SideColour(const cv::Mat& bgr, const float* lut, const Eigen::Vector2d& centre,
-                           const Eigen::Vector2d& tangent) {
-  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-  for (int k = -1; k <= 1; ++k) sum += Sample(bgr, lut, centre + k * tangent);
-  return sum / 3.0f;
-}
 
 // Colours across a line through `p` with unit tangent `t`: at -offset n, on it, at +offset n,
 // n = (-t.y, t.x) (EdgePrimitive2D's sides).
@@ -45,15 +24,15 @@ Profile Across(const cv::Mat& bgr, const float* lut, const Eigen::Vector2d& p,
                const Eigen::Vector2d& t, double offset) {
   const Eigen::Vector2d n(-t.y(), t.x());
   Profile f;
-  f.left = SideColour(bgr, lut, p - offset * n, t);
-  f.middle = SideColour(bgr, lut, p, t);
-  f.right = SideColour(bgr, lut, p + offset * n, t);
+  f.left = SampleColour(bgr, lut, p - offset * n, t);
+  f.middle = SampleColour(bgr, lut, p, t);
+  f.right = SampleColour(bgr, lut, p + offset * n, t);
   f.lab_left = LinearRgbToLab(f.left);
   f.lab_right = LinearRgbToLab(f.right);
   // The step is on the line itself, not a few pixels beside it: the same colours 1 px either
   // side.
-  f.near_step = (LinearRgbToLab(SideColour(bgr, lut, p - n, t)) -
-                 LinearRgbToLab(SideColour(bgr, lut, p + n, t)))
+  f.near_step = (LinearRgbToLab(SampleColour(bgr, lut, p - n, t)) -
+                 LinearRgbToLab(SampleColour(bgr, lut, p + n, t)))
                     .norm();
   return f;
 }

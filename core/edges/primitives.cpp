@@ -220,7 +220,8 @@ Eigen::Vector3f BilinearRgb(const cv::Mat& bgr, const float* lut, double x, doub
          fy * ((1 - fx) * at(yb, xa) + fx * at(yb, xb));
 }
 
-// Mean colour of three samples along the edge tangent around `centre`.
+}  // namespace
+
 Eigen::Vector3f SampleColour(const cv::Mat& bgr, const float* lut, const Eigen::Vector2d& centre,
                              const Eigen::Vector2d& tangent) {
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
@@ -230,6 +231,8 @@ Eigen::Vector3f SampleColour(const cv::Mat& bgr, const float* lut, const Eigen::
   }
   return sum / 3.0f;
 }
+
+namespace {
 
 struct Candidate {
   float amplitude;

@@ -111,6 +111,12 @@ double OrientationAt(const MonogenicSignal& m, int x, int y);
 MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double bandwidth,
                                  double tensor_sigma);
 
+// Linear RGB of an 8-bit sRGB BGR image (converted through `lut`, SrgbByteToLinearTable): the
+// mean of three bilinear samples at `centre` and centre +- tangent, clamped at the border. How
+// a primitive's three colours are sampled (and the contour bridges' colour profiles).
+Eigen::Vector3f SampleColour(const cv::Mat& bgr, const float* lut, const Eigen::Vector2d& centre,
+                             const Eigen::Vector2d& tangent);
+
 // Local phase in (-pi, pi] at a sub-pixel position, measured along the normal of `orientation`.
 double PhaseAt(const MonogenicSignal& m, const Eigen::Vector2d& position, double orientation);
 
