@@ -43,6 +43,99 @@ constexpr double kSameDisparity = 1.0;
 // disparity) are one sample of one edge.
 constexpr double kSamePosition = 1.0;
 
+// px: a segment this close to a bridged line (across it) is one of its samples.
+constexpr double kOnLine = 2.0;
+
+// A bridged line fitted to its samples: across offset and disparity, each affine in the
+// distance along the line from its first end (px).
+struct LineFit {
+  bool ok = false;
+  double across0 = 0, across1 = 0;        // px, px/px
+  double disparity0 = 0, disparity1 = 0;  // px, px/px
+  double Across(double along) const { return across0 + across1 * along; }
+  double Disparity(double along) const { return disparity0 + disparity1 * along; }
+};
+
+// The segments within kOnLine of the line through `origin` along `u` and parallel to it, from
+// `length` before the origin to `length` beyond the line's other end (at `length`); the
+// disparity line that the most of them agree with (within kSameDisparity, from each pair of
+// samples on opposite sides of the gap), refitted by least squares to those that do, and the
+// across offset fitted to the same. Fails without agreeing samples on both sides of the gap.
+template <class Grid>
+LineFit FitLine(const std::vector<LineSegment3D>& segments, const Grid& grid,
+                const Eigen::Vector2d& origin, const Eigen::Vector2d& u, double length, double step,
+                double cos_parallel) {
+  struct Sample {
+    double along, across, disparity;
+  };
+  std::vector<Sample> samples;
+  const Eigen::Vector2d end = origin + length * u;
+  const Eigen::Vector2d lo = origin.cwiseMin(end) - Eigen::Vector2d::Constant(length + kOnLine);
+  const Eigen::Vector2d hi = origin.cwiseMax(end) + Eigen::Vector2d::Constant(length + kOnLine);
+  grid.ForBox(lo, hi, [&](int k) {
+    const LineSegment3D& s = segments[k];
+    const Eigen::Vector2d q = s.position_left - origin;
+    const double along = q.dot(u);
+    const double across = u.x() * q.y() - u.y() * q.x();
+    if (along < -length || along > 2 * length || std::abs(across) > kOnLine) return;
+    if (along > 0.5 * step && along < length - 0.5 * step) return;  // in the gap
+    const Eigen::Vector2d ts(std::cos(s.orientation_left), std::sin(s.orientation_left));
+    if (std::abs(ts.dot(u)) < cos_parallel) return;
+    samples.push_back(Sample{along, across, s.disparity});
+  });
+  LineFit fit;
+  const auto before = [&](const Sample& x) { return x.along <= 0.5 * step; };
+  // The pair of samples across the gap whose disparity line has the most samples within
+  // kSameDisparity (ties: the smaller sum of absolute residuals); deterministic, as the grid
+  // visits cells and indices in order.
+  int best_count = 0;
+  double best_sum = 0, best_d0 = 0, best_d1 = 0;
+  for (const Sample& x : samples) {
+    if (!before(x)) continue;
+    for (const Sample& y : samples) {
+      if (before(y)) continue;
+      const double d1 = (y.disparity - x.disparity) / (y.along - x.along);
+      const double d0 = x.disparity - d1 * x.along;
+      int count = 0;
+      double sum = 0;
+      for (const Sample& z : samples) {
+        const double r = std::abs(z.disparity - (d0 + d1 * z.along));
+        if (r <= kSameDisparity) {
+          ++count;
+          sum += r;
+        }
+      }
+      if (count > best_count || (count == best_count && sum < best_sum)) {
+        best_count = count;
+        best_sum = sum;
+        best_d0 = d0;
+        best_d1 = d1;
+      }
+    }
+  }
+  if (best_count < 2) return fit;
+  // Least squares on the agreeing samples, for the disparity and the across offset.
+  double sw = 0, sa = 0, saa = 0, sd = 0, sad = 0, sc = 0, sac = 0;
+  for (const Sample& z : samples) {
+    if (std::abs(z.disparity - (best_d0 + best_d1 * z.along)) > kSameDisparity) continue;
+    sw += 1;
+    sa += z.along;
+    saa += z.along * z.along;
+    sd += z.disparity;
+    sad += z.along * z.disparity;
+    sc += z.across;
+    sac += z.along * z.across;
+  }
+  const double det = sw * saa - sa * sa;
+  if (!(det > 1e-9)) return fit;
+  fit.disparity1 = (sw * sad - sa * sd) / det;
+  fit.disparity0 = (sd - fit.disparity1 * sa) / sw;
+  fit.across1 = (sw * sac - sa * sc) / det;
+  fit.across0 = (sc - fit.across1 * sa) / sw;
+  fit.ok = true;
+  return fit;
+}
+
 double PixelLength(const LineSegment3D& s, const PinholeCamera& cam) {
   return s.length * cam.fx / std::max(1e-9, s.position.z());
 }
@@ -145,24 +238,39 @@ std::vector<LineSegment3D> BridgeContourGaps(const StereoFrame& frame,
             if (std::abs(ts.dot(u)) >= cos_parallel) between = true;
           });
       if (between) continue;
-      // The line in the right image, through the two segments' right positions.
-      const Eigen::Vector2d ra = frame.rig.ProjectRight(a.position);
-      const Eigen::Vector2d rb = frame.rig.ProjectRight(b.position);
+      // The line's own samples: the segments on it (within kOnLine px across, parallel) from the
+      // gap's length beyond each end, a and b included. Its image position and disparity along
+      // it are fitted to them, so one end's depth error (a near-horizontal outline's disparity
+      // is off by 1-2 px where print shifts one view's primitive) is not copied into the gap.
+      const LineFit fit = FitLine(segments, grid, a.position_left, u, d2, step, cos_parallel);
+      if (!fit.ok) continue;
+      const Eigen::Vector2d n2(-u.y(), u.x());
+      auto on_line = [&](double along) {
+        return Eigen::Vector2d(a.position_left + along * u + fit.Across(along) * n2);
+      };
+      const Eigen::Vector2d p0 = on_line(0), p1 = on_line(d2);
+      const Eigen::Vector2d v_fit = p1 - p0;
+      const Eigen::Vector2d u_fit = v_fit.normalized();
+      // The line in the right image, through the fitted ends' right positions.
+      const Eigen::Vector3d e0 = frame.rig.Triangulate(p0.x(), p0.y(), fit.Disparity(0));
+      const Eigen::Vector3d e1 = frame.rig.Triangulate(p1.x(), p1.y(), fit.Disparity(d2));
+      const Eigen::Vector2d ra = frame.rig.ProjectRight(e0);
+      const Eigen::Vector2d rb = frame.rig.ProjectRight(e1);
       if ((rb - ra).norm() < 1e-6) continue;
       const Eigen::Vector2d ur = (rb - ra).normalized();
       // Tangent of the bridge segments: the line's direction, as an orientation in [0, pi).
-      double o = std::atan2(u.y(), u.x());
+      double o = std::atan2(u_fit.y(), u_fit.x());
       if (o < 0) o += kPi;
       if (o >= kPi) o -= kPi;
       const Eigen::Vector2d t(std::cos(o), std::sin(o));
-      const Eigen::Vector2d tr = ur.dot(u) * t.dot(u) >= 0 ? ur : Eigen::Vector2d(-ur);
-      const Eigen::Vector3d direction = (b.position - a.position).normalized();
+      const Eigen::Vector2d tr = ur.dot(u_fit) * t.dot(u_fit) >= 0 ? ur : Eigen::Vector2d(-ur);
+      const Eigen::Vector3d direction = (e1 - e0).normalized();
       const int m = static_cast<int>(std::lround(d2 / step)) - 1;
       std::vector<LineSegment3D> found;
       for (int k = 1; k <= m; ++k) {
         const double f = static_cast<double>(k) / (m + 1);
-        const Eigen::Vector2d p = a.position_left + f * v2;
-        const double disparity = a.disparity + f * (b.disparity - a.disparity);
+        const Eigen::Vector2d p = on_line(f * d2);
+        const double disparity = fit.Disparity(f * d2);
         const Eigen::Vector3d position = frame.rig.Triangulate(p.x(), p.y(), disparity);
         const Eigen::Vector2d pr = frame.rig.ProjectRight(position);
         const Profile l = Across(frame.left, lut, p, t, colour_offset_px);

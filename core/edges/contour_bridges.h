@@ -3,7 +3,10 @@
 // loses its 2D primitives (a printed stripe or letters a few pixels inside the outline merge
 // with it at the filter's scale, or make it i2D), and the contour breaks. Two segments that lie
 // on one straight line in the left image, with a gap between them, define a 3D line (disparity
-// is affine along the image of a 3D line); at every primitive length along the gap, the
+// is affine along the image of a 3D line). Its image position and disparity are fitted to the
+// segments on it on both sides of the gap: the disparity line that most of them agree with, so
+// one end's disparity error (1-2 px on a near-horizontal outline, where print shifts one view's
+// primitive) is not copied into the whole gap. At every primitive length along the gap, the
 // outline is confirmed there when both images show a colour step across the line at the
 // predicted position and the two views' colours agree on at least one side (the side that
 // print does not touch: at an outline, print changes the object's side, not the background).

@@ -56,9 +56,10 @@ struct ContourOptions {
                                        // positions re-estimate a segment's direction (0 = off)
   // Bridges across print (core/edges/contour_bridges.h): two segments on one straight line in
   // the left image, up to bridge_max_distance apart, get bridge segments at every primitive
-  // length of the gap that both images confirm. Off by default: at 16 the demo's standing
-  // saltbox's top edges are 81 / 94 / 62 / 78% covered, but three passing checks regress
-  // (README.md, "Known limits", DemoStandingBridged).
+  // length of the gap that both images confirm, on the line fitted to the segments on it.
+  // Off by default: at 16 the demo's saltbox's top edges are 81 / 94 / 62 / 78% (standing) and
+  // 82 / 84 / 80 / 96% (lying) covered, but on by default GraspDemo's penetration check fails
+  // (6.6 mm; README.md, "Known limits", DemoStandingBridged).
   double bridge_max_distance = 0.0;   // segment lengths (3D distance); 0 = no bridges
   double bridge_max_angle = 8.0;      // deg: each 2D tangent vs the connecting vector
   double bridge_min_step = 10.0;      // Delta E: colour step across the line, in each image

@@ -14,7 +14,7 @@ ecvgrasp_test(edges_test
     # Top edges covered by one contour: 86 / 38 / 62 / 21% (78 / 22 / 39 / 10% before).
     DemoLying.TopEdgesOfTheBoxAreCoveredByContours
     # With contour bridges across print (bridge_max_distance 16, table_fraction 0.8): 81 / 94 / 62
-    # / 78% (80 / 94 / 88 / 78% before matching asked for three supporting neighbours).
+    # / 78% (edge 2: one end's disparity 1.6 px off wins the line fit). DemoLyingBridged passes.
     DemoStandingBridged.TopEdgesOfTheBoxAreCoveredByContours
     # Top edges 1 and 3: coplanarity 13.5 deg (edges 0 and 2: 0.1 deg, Delta E 0.4, a seed).
     DemoLying.OppositeTopEdgesAreCoplanarAndCocoloured

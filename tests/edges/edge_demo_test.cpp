@@ -264,22 +264,41 @@ TEST_F(DemoStanding, BoxAndTableContoursAreNotPairedAsGraspSeeds) {
 TEST_F(DemoStanding, PairsOfTheBoxsContoursAreSeedsNotOnTable) { ExpectObjectPairsAreSeeds(*run_); }
 
 // Issue 11 item 3, bridges across print (core/edges/contour_bridges.h, off by default): with
-// them the standing saltbox's four top edges, which print breaks, are each to be covered along
-// 70% by one contour of the box (a known failure at 62% on edge 2), no box contour pairs with
-// a table contour as a seed, and the bridges lie on the true surfaces.
+// them the saltbox's four top edges, which print breaks, are each to be covered along 70% by
+// one contour of the box (lying: met; standing: a known failure at 62% on edge 2), no box
+// contour pairs with a table contour as a seed, and the bridges lie on the true surfaces.
 EdgeBranchOptions Bridged() {
   EdgeBranchOptions o;
   o.contours.bridge_max_distance = 16;
   o.relations.table_fraction = 0.8;
   return o;
 }
-class DemoStandingBridged : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { run_ = RunDemo("single_standing.json", Bridged()); }
-  static void TearDownTestSuite() { delete run_; }
-  static DemoRun* run_;
-};
-DemoRun* DemoStandingBridged::run_ = nullptr;
+#define ECVGRASP_BRIDGED_FIXTURE(Fixture, file)                       \
+  class Fixture : public ::testing::Test {                            \
+   protected:                                                         \
+    static void SetUpTestSuite() { run_ = RunDemo(file, Bridged()); } \
+    static void TearDownTestSuite() { delete run_; }                  \
+    static DemoRun* run_;                                             \
+  };                                                                  \
+  DemoRun* Fixture::run_ = nullptr
+
+ECVGRASP_BRIDGED_FIXTURE(DemoStandingBridged, "single_standing.json");
+ECVGRASP_BRIDGED_FIXTURE(DemoLyingBridged, "single_lying.json");
+
+// Every bridge segment is where the renderer's depth has a surface (within 3 mm), but for a
+// tenth of them; and at least 20 bridges.
+void ExpectBridgesOnTheTrueSurfaces(const DemoRun& d) {
+  int bridges = 0, off = 0;
+  for (const LineSegment3D& s : d.result.segments) {
+    if (s.left_index >= 0) continue;
+    ++bridges;
+    off += testing::NearestSurfaceDepthError(d.frame.gt.depth, s.position_left.x(),
+                                             s.position_left.y(), s.position.z(), 1) > 0.003;
+  }
+  std::printf("%d bridge segments, %d more than 3 mm off the true depth\n", bridges, off);
+  EXPECT_GE(bridges, 20);
+  EXPECT_LE(off, bridges / 10);
+}
 
 TEST_F(DemoStandingBridged, TopEdgesOfTheBoxAreCoveredByContours) {
   ExpectTopEdgesCovered(*run_, 0);
@@ -288,17 +307,14 @@ TEST_F(DemoStandingBridged, BoxAndTableContoursAreNotPairedAsGraspSeeds) {
   ExpectObjectAndTableNotPairedAsSeeds(*run_);
 }
 TEST_F(DemoStandingBridged, BridgeSegmentsLieOnTheTrueSurfaces) {
-  // Every bridge segment is where the renderer's depth has a surface (within 3 mm).
-  int bridges = 0, off = 0;
-  for (const LineSegment3D& s : run_->result.segments) {
-    if (s.left_index >= 0) continue;
-    ++bridges;
-    off += testing::NearestSurfaceDepthError(run_->frame.gt.depth, s.position_left.x(),
-                                             s.position_left.y(), s.position.z(), 1) > 0.003;
-  }
-  std::printf("%d bridge segments, %d more than 3 mm off the true depth\n", bridges, off);
-  EXPECT_GE(bridges, 20);
-  EXPECT_LE(off, bridges / 10);
+  ExpectBridgesOnTheTrueSurfaces(*run_);
+}
+TEST_F(DemoLyingBridged, TopEdgesOfTheBoxAreCoveredByContours) { ExpectTopEdgesCovered(*run_, 0); }
+TEST_F(DemoLyingBridged, BoxAndTableContoursAreNotPairedAsGraspSeeds) {
+  ExpectObjectAndTableNotPairedAsSeeds(*run_);
+}
+TEST_F(DemoLyingBridged, BridgeSegmentsLieOnTheTrueSurfaces) {
+  ExpectBridgesOnTheTrueSurfaces(*run_);
 }
 
 TEST_F(DemoLying, SegmentDepthMedianErrorAtMost2mm) { ExpectDepthMedianAtMost2mm(*run_); }
