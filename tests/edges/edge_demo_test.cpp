@@ -101,8 +101,13 @@ void ExpectTopEdgesCovered(const DemoRun& d, int object) {
   for (int k = 0; k < 4; ++k) {
     if (!testing::MidpointVisible(edges[k], d.frame)) continue;
     ++visible;
-    std::printf("%s top edge %d: contour %d covers %.0f%%\n", d.scene.objects[object].name.c_str(),
-                k, cover[k].first, cover[k].second * 100);
+    // Along the edge, one character per visible sample: '#' the best contour, 'c' another.
+    const std::string map = testing::CoverMap(
+        d.result.contours, testing::VisibleSamples(edges[k], d.frame, kEndMargin, 0.001),
+        kCoverTolerance, cover[k].first);
+    std::printf("%s top edge %d: contour %d covers %.0f%%  %s\n",
+                d.scene.objects[object].name.c_str(), k, cover[k].first, cover[k].second * 100,
+                map.c_str());
     EXPECT_GE(cover[k].second, kMinCover)
         << d.scene.objects[object].name << " top edge " << k << ": best contour " << cover[k].first
         << " covers " << cover[k].second * 100 << "%";

@@ -119,6 +119,24 @@ std::pair<int, double> BestCover(const std::vector<Contour>& contours,
   return {best, best_fraction};
 }
 
+std::string CoverMap(const std::vector<Contour>& contours,
+                     const std::vector<Eigen::Vector3d>& samples, double tol, int best) {
+  std::string out;
+  for (const Eigen::Vector3d& s : samples) {
+    char c = '.';
+    for (size_t k = 0; k < contours.size() && c != '#'; ++k) {
+      for (const Eigen::Vector3d& p : contours[k].points) {
+        if ((p - s).norm() < tol) {
+          c = static_cast<int>(k) == best ? '#' : 'c';
+          break;
+        }
+      }
+    }
+    out += c;
+  }
+  return out;
+}
+
 int ContourObject(const Contour& c, const StereoFrame& frame, bool table_votes) {
   std::map<int, int> votes;
   for (const Eigen::Vector3d& p : c.points) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "core/edges/edge_branch.h"
@@ -45,6 +46,11 @@ std::vector<Eigen::Vector3d> VisibleRimSamples(const Scene& scene, int object,
 // The contour that covers most samples (a contour point within `tol` m), and that fraction.
 std::pair<int, double> BestCover(const std::vector<Contour>& contours,
                                  const std::vector<Eigen::Vector3d>& samples, double tol);
+
+// One character per sample, for the tests' printed diagnostics: '#' covered by contour `best`
+// (within `tol` m), 'c' by another contour only, '.' by none.
+std::string CoverMap(const std::vector<Contour>& contours,
+                     const std::vector<Eigen::Vector3d>& samples, double tol, int best);
 
 // Ground-truth object of a contour: the most frequent object index (ids - 2) over its points,
 // each point voting for the id of the pixel (in a 5x5 window around its left-image projection)
