@@ -50,6 +50,9 @@ void TexletOptions::Check() const {
   if (!(link_max_angle_deg > 0 && link_max_angle_deg <= 180)) {
     Fail("link_max_angle_deg", "must be in (0, 180] deg");
   }
+  if (!(normal_support_rms_ratio >= 1 && std::isfinite(normal_support_rms_ratio))) {
+    Fail("normal_support_rms_ratio", fmt::format("must be >= 1, got {}", normal_support_rms_ratio));
+  }
   if (!(disparity_sigma >= 0 && std::isfinite(disparity_sigma))) {
     Fail("disparity_sigma", fmt::format("must be >= 0 px, got {}", disparity_sigma));
   }
@@ -229,6 +232,35 @@ DisparityPlane FitDisparityPlane(const std::vector<CellPixel>& px, const std::ve
   return p;
 }
 
+// The variance of one sample of a plane fit's residuals (ss over n pixels, 3 parameters), at
+// least floor^2, times the pixels counted as one sample (kCorrelatedPixels, capped at n).
+double SampleVariance(double ss, int n, double floor) {
+  return std::max(ss / std::max(1, n - 3), floor * floor) * std::min<double>(n, kCorrelatedPixels);
+}
+
+// The 3D normal (unit, towards the camera) of a disparity plane and its direction's standard
+// deviation (rad) from the plane's covariance `cov` (of a, b, k). false when degenerate.
+bool NormalOfPlane(const DisparityPlane& plane, const Eigen::Matrix3d& cov, const StereoRig& rig,
+                   const Eigen::Vector3d& position, Eigen::Vector3d& normal, double& normal_sigma) {
+  const PinholeCamera& cam = rig.camera;
+  // d + doffs = a (u - cx) + b (v - cy) + c0 on the 3D plane n.x + e = 0 gives
+  // n ~ (a, b fy / fx, c0 / fx).
+  const double c0 = plane.At(cam.cx, cam.cy) + rig.doffs;
+  const Eigen::Vector3d v(plane.a, plane.b * cam.fy / cam.fx, c0 / cam.fx);
+  if (!(v.norm() > 0) || !v.allFinite()) return false;
+  normal = v.normalized();
+  if (normal.dot(position) > 0) normal = -normal;
+  // v = jac (a, b, k) + const, c0 = a (cx - u0) + b (cy - v0) + k + doffs.
+  Eigen::Matrix3d jac;
+  jac << 1, 0, 0, 0, cam.fy / cam.fx, 0, (cam.cx - plane.u0) / cam.fx, (cam.cy - plane.v0) / cam.fx,
+      1 / cam.fx;
+  const Eigen::Matrix3d across =
+      Eigen::Matrix3d::Identity() - v.normalized() * v.normalized().transpose();
+  const double tilt_var = (across * jac * cov * jac.transpose() * across).trace();
+  normal_sigma = std::sqrt(std::max(0.0, tilt_var)) / v.norm();
+  return std::isfinite(normal_sigma);
+}
+
 }  // namespace
 
 std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& disparity,
@@ -241,7 +273,6 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
 
   const float* lut = SrgbByteToLinearTable();
   const double full_area = 1.5 * std::sqrt(3.0) * grid.radius * grid.radius;
-  const PinholeCamera& cam = rig.camera;
   // One cell's texlet; false when the cell has too little matched, planar support.
   auto make_texlet = [&](int cell, std::vector<CellPixel>& px, std::vector<char>& use,
                          std::vector<float>& ds, Texlet& out) -> bool {
@@ -329,12 +360,35 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     t.disparity = d_at;
     t.valid_fraction = valid_fraction;
     t.position = rig.Triangulate(centroid.x(), centroid.y(), d_at);
-    // d + doffs = a (u - cx) + b (v - cy) + c0 on the 3D plane n.x + e = 0 gives
-    // n ~ (a, b fy / fx, c0 / fx).
-    if (options.normal_support > 1) {
-      // The normal's plane: the cell's plane refitted to every valid pixel within reach that
-      // lies on it (the cell's own inliers among them); the position stays the cell's.
-      const double reach = options.normal_support * grid.radius;
+    t.confidence = valid_fraction * inlier_fraction;
+    t.plane_rms = std::sqrt(ss / inliers);
+    // The plane's covariance: residual variance (at least disparity_sigma^2) times (A^T A)^-1,
+    // times the pixels counted as one sample (kCorrelatedPixels, capped at the inliers).
+    const double sigma2 = SampleVariance(ss, inliers, options.disparity_sigma);
+    const Eigen::Matrix3d cov = sigma2 * plane.normal_matrix.inverse();
+    const Eigen::Vector3d at(centroid.x() - centre.x(), centroid.y() - centre.y(), 1.0);
+    t.depth_sigma =
+        t.position.z() * std::sqrt(std::max(0.0, at.dot(cov * at))) / (d_at + rig.doffs);
+    if (!NormalOfPlane(plane, cov, rig, t.position, t.normal, t.normal_sigma)) {
+      return false;
+    }
+    // Adaptive normal support: while the normal's noise is more than the links' angle test
+    // can allow for (link_noise_sigmas of it above link_max_angle_deg), refit the plane to the
+    // valid pixels within a reach growing by half a cell radius up to normal_support radii that
+    // lie on the latest plane (within inlier_tolerance), while that plane fits about as well as
+    // the cell's (normal_support_rms_ratio); the position, disparity and depth_sigma stay the
+    // cell's own, and the wider plane is pinned to them.
+    const double cell_var =
+        std::max(ss / std::max(1, inliers - 3), options.disparity_sigma * options.disparity_sigma);
+    const double max_sigma =
+        options.link_max_angle_deg * kDegToRad / std::max(1.0, options.link_noise_sigmas);
+    DisparityPlane wide = plane;
+    for (double reach_radii = std::min(1.5, options.normal_support);
+         t.normal_sigma > max_sigma && reach_radii > 1;
+         reach_radii = reach_radii < options.normal_support
+                           ? std::min(reach_radii + 0.5, options.normal_support)
+                           : 0) {
+      const double reach = reach_radii * grid.radius;
       px.clear();
       const int w0 = std::max(0, static_cast<int>(std::floor(centre.x() - reach)));
       const int w1 = std::min(left_bgr.cols - 1, static_cast<int>(std::ceil(centre.x() + reach)));
@@ -347,46 +401,35 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
           if (du * du + dv * dv > reach * reach) continue;
           const float d = d_row[u];
           if (std::isfinite(d) && d + rig.doffs > 0 &&
-              std::abs(d - plane.At(u, v)) <= options.inlier_tolerance) {
+              std::abs(d - wide.At(u, v)) <= options.inlier_tolerance) {
             px.push_back({static_cast<float>(u), static_cast<float>(v), d});
           }
         }
       }
       use.assign(px.size(), 1);
-      const DisparityPlane wide = FitDisparityPlane(px, use, centre.x(), centre.y());
-      if (wide.ok) {
-        plane.a = wide.a;
-        plane.b = wide.b;
-        plane.k =
-            d_at - wide.a * (centroid.x() - centre.x()) - wide.b * (centroid.y() - centre.y());
+      const DisparityPlane next = FitDisparityPlane(px, use, centre.x(), centre.y());
+      if (!next.ok) break;
+      double wide_ss = 0;
+      for (const CellPixel& q : px) wide_ss += std::pow(q.d - next.At(q.u, q.v), 2);
+      // A plane over the wider region that fits worse than the cell's reaches over a fold.
+      const double wide_var = wide_ss / std::max<double>(1, px.size() - 3);
+      if (wide_var > std::pow(options.normal_support_rms_ratio, 2) * cell_var) {
+        break;
       }
+      const Eigen::Matrix3d wide_cov =
+          SampleVariance(wide_ss, static_cast<int>(px.size()), options.disparity_sigma) *
+          next.normal_matrix.inverse();
+      DisparityPlane pinned = next;  // through the cell's own disparity at its centroid
+      pinned.k = d_at - next.a * (centroid.x() - centre.x()) - next.b * (centroid.y() - centre.y());
+      Eigen::Vector3d normal;
+      double normal_sigma = 0;
+      if (!NormalOfPlane(pinned, wide_cov, rig, t.position, normal, normal_sigma)) {
+        break;
+      }
+      wide = next;
+      t.normal = normal;
+      t.normal_sigma = normal_sigma;
     }
-    const double c0 = plane.At(cam.cx, cam.cy) + rig.doffs;
-    Eigen::Vector3d normal(plane.a, plane.b * cam.fy / cam.fx, c0 / cam.fx);
-    if (!(normal.norm() > 0) || !normal.allFinite()) return false;
-    normal.normalize();
-    if (normal.dot(t.position) > 0) normal = -normal;
-    t.normal = normal;
-    t.confidence = valid_fraction * inlier_fraction;
-    t.plane_rms = std::sqrt(ss / inliers);
-    // The plane's covariance: residual variance (at least disparity_sigma^2) times (A^T A)^-1,
-    // times the pixels counted as one sample (kCorrelatedPixels, capped at the inliers).
-    const double sigma2 =
-        std::max(ss / std::max(1, inliers - 3), options.disparity_sigma * options.disparity_sigma) *
-        std::min<double>(inliers, kCorrelatedPixels);
-    const Eigen::Matrix3d cov = sigma2 * plane.normal_matrix.inverse();
-    const Eigen::Vector3d at(centroid.x() - centre.x(), centroid.y() - centre.y(), 1.0);
-    t.depth_sigma =
-        t.position.z() * std::sqrt(std::max(0.0, at.dot(cov * at))) / (d_at + rig.doffs);
-    // normal ~ v = (a, b fy / fx, c0 / fx), c0 = a (cx - u0) + b (cy - v0) + k + doffs.
-    Eigen::Matrix3d jac;
-    jac << 1, 0, 0, 0, cam.fy / cam.fx, 0, (cam.cx - centre.x()) / cam.fx,
-        (cam.cy - centre.y()) / cam.fx, 1 / cam.fx;
-    const Eigen::Vector3d v(plane.a, plane.b * cam.fy / cam.fx, c0 / cam.fx);
-    const Eigen::Matrix3d across =
-        Eigen::Matrix3d::Identity() - v.normalized() * v.normalized().transpose();
-    const double tilt_var = (across * jac * cov * jac.transpose() * across).trace();
-    t.normal_sigma = std::sqrt(std::max(0.0, tilt_var)) / v.norm();
     out = std::move(t);
     return true;
   };

@@ -24,15 +24,21 @@ struct TexletOptions {
   double min_cell_fraction = 0.5;    // of a full hexagon's area inside the image
   double inlier_tolerance = 1.0;     // px: disparity residual to the cell's plane fit
   double min_inlier_fraction = 0.6;  // of the valid pixels agreeing with the plane fit
-  // The normal from the disparity pixels within this many cell radii of the cell centre that
-  // fit the cell's own plane (within inlier_tolerance); the position and disparity stay the
-  // cell's own. 1 = the cell alone (the default). The matcher's noise is correlated over its
-  // block, so one cell gives noisy normals where contrast is low: before the links' noise
-  // allowance, 2 took the median texlet normal error on demo/single_standing's lit faces from
-  // 4.1 to 1.5 deg, but moved two grasp checks past their thresholds (GraspDemo: an s2EGA1
-  // contact normal 16.7 deg from its face, 15 allowed; a pre-grasp penetration of 5.4 mm, 5
-  // allowed), so it is not the default yet.
-  double normal_support = 1.0;
+  // Cell radii: the farthest reach of the pixels a texlet's normal is fitted to (adaptive; 1 =
+  // always the cell alone). A texlet whose normal is too noisy for the links' angle test
+  // (normal_sigma above link_max_angle_deg / link_noise_sigmas, the most noise that test allows
+  // for) refits its plane to the valid pixels on it (within inlier_tolerance of the latest
+  // plane) within a reach growing by half a cell radius, until its normal_sigma fits, the reach
+  // is this, or the wider plane fits worse than the cell's (normal_support_rms_ratio). Its
+  // position, disparity and depth_sigma stay the cell's own. Near, well-textured texlets keep
+  // the cell alone; at 2-3 m and 640x480 one cell's normal is mostly noise (29 / 48 deg median
+  // error on the scale suite). A fixed support of 2 moved two GraspDemo checks past their
+  // thresholds, as does this one without the RMS stop: near a fold the wider plane takes in the
+  // other face's first pixels.
+  double normal_support = 4.0;
+  // Ratio: the adaptive support stops growing when the wider plane's RMS disparity residual
+  // exceeds this times the cell's (at least disparity_sigma): it reaches over a fold.
+  double normal_support_rms_ratio = 1.5;
   // A 3D link survives when the centres are at most this many grid spacings apart, the
   // spacing being the 3D length of one cell step at the pair's mean depth.
   double link_max_spacings = 3.0;
@@ -64,7 +70,11 @@ struct TexletOptions {
     v("min_inlier_fraction", min_inlier_fraction,
       "fraction: of valid pixels on the cell plane; in [0, 1]");
     v("normal_support", normal_support,
-      "cell radii: reach of the pixels the normal is fitted to (1 = the cell); in [1, 4]");
+      "cell radii: farthest reach of the pixels a noisy normal is refitted to (1 = the cell "
+      "alone); in [1, 4]");
+    v("normal_support_rms_ratio", normal_support_rms_ratio,
+      "ratio: wider plane's RMS residual over the cell's that stops the support growing; "
+      "in [1, inf)");
     v("link_max_spacings", link_max_spacings,
       "grid spacings: max 3D distance of a link; in (0, inf)");
     v("link_use_orientation", link_use_orientation, "links also need similar normals");

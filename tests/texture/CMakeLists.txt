@@ -21,17 +21,21 @@ ecvgrasp_test(scale_test
   SOURCES scale_test.cpp texture_scenes.cpp ../edges/edge_gt.cpp
   DEPS ecv_texture ecv_edges ecv_render_embree ecv_render_test_scenes ecv_scene
   KNOWN_FAILURES
-    # Worst face shares with the texlet links' noise allowance (before it): 0.6 m 15% (0%; the
-    # large faces 72-86%, 58-81% before), 1.2 m 15.6% (5.7%), 2 m 0% (0%), 3 m 0% (0%) at
-    # 640x480; 3 m 2048x1536 23.1% (0%). Texlets in no surfling (pools under 3) and colour
-    # pools split by print make most of the rest.
+    # Worst face shares with the adaptive normal support (before it; before the texlet links'
+    # noise allowance): 0.6 m 5% (15%; 0%; the large faces 72-90%, 72-86%, 58-81%), 1.2 m 25%
+    # (15.6%; 5.7%; its large faces 31-79%, 16-30%), 2 m 0% (0%), 3 m 20% (0%) at 640x480; 3 m
+    # 2048x1536 0% (23.1%; 0%), faces of 12-13 texlets. Texlets in no surfling (pools under 3)
+    # and colour pools split by print make most of the rest.
     Boxes/ScaleSuite.EveryBoxFaceIsOneSurface/boxes_0_6m_640x480
     Boxes/ScaleSuite.EveryBoxFaceIsOneSurface/boxes_1_2m_640x480
     Boxes/ScaleSuite.EveryBoxFaceIsOneSurface/boxes_2m_640x480
     Boxes/ScaleSuite.EveryBoxFaceIsOneSurface/boxes_3m_640x480
     Boxes/ScaleSuite.EveryBoxFaceIsOneSurface/boxes_3m_2048x1536
-    # Table share at 640x480: 5.4% (2 m), 4.3% (3 m); 2.7%, 2.2% before the noise allowance
-    # (1.2 m: 16.6% -> 96.5%; 3 m 2048x1536: 80.4% -> 94.9%, both pass).
+    # Table share at 640x480: 19.4% (2 m), 9.5% (3 m) with the adaptive normal support; 5.4%,
+    # 4.3% before it; 2.7%, 2.2% before the noise allowance (1.2 m: 16.6% -> 96.5% -> 98.8%;
+    # 3 m 2048x1536: 80.4% -> 94.9% -> 95.6%, both pass). Far away, SGBM's sub-pixel
+    # disparities lock to whole pixels (a third within 1/32 px of one at 3 m): the texlet
+    # normals' errors are that bias, correlated over the wider support (43.6 deg median at 3 m).
     Boxes/ScaleSuite.TableIsOneSurface/boxes_2m_640x480
     Boxes/ScaleSuite.TableIsOneSurface/boxes_3m_640x480
     # Median texlet depth error 26.2 mm = 0.87% of 3 m (640x480).
@@ -41,6 +45,7 @@ ecvgrasp_test(scale_test
     # on the table's wood, whose 8 mm rings are 1.5 px apart there: a quarter of them are matched
     # a ring off. 2 m passes: 0.65 -> 0.53 -> 0.47%.
     Boxes/ScaleSuite.MedianSegmentDepthErrorUnderHalfAPercent/boxes_3m_640x480
-    # The board's best surface holds 51.6% of its 2031 texlets (40.4% before the allowance;
-    # surfaces.noise_sigmas = 2 gives 94.6% but joins box faces with the table).
+    # The board's best surface holds 66.2% of its 2031 texlets (51.6% before the adaptive
+    # normal support, 40.4% before the allowance; surfaces.noise_sigmas = 2 gives 77.6%, 94.6%
+    # before, but joins box faces with the table).
     ScaleBoard.BoardIsOneSurface)

@@ -236,14 +236,23 @@ TEST_P(ScaleSuite, MedianTexletDepthErrorUnderHalfAPercent) {
   const cv::Mat disparity = ComputeDisparity(r.frame.left, r.frame.right, r.frame.rig, o.disparity);
   const std::vector<Texlet> texlets =
       ExtractTexlets(r.frame.left, disparity, r.frame.rig, o.texlets);
-  std::vector<double> err;
+  std::vector<double> err, normal_err, normal_sigma;
   for (const Texlet& t : texlets) {
     Eigen::Vector3d gt;
     if (GroundTruthPoint(r.frame.gt, r.frame.rig, t.pixel.x(), t.pixel.y(), gt)) {
       err.push_back(std::abs(t.position.z() - gt.z()));
+      const cv::Vec3f n = r.frame.gt.normals.at<cv::Vec3f>(
+          static_cast<int>(std::lround(t.pixel.y())), static_cast<int>(std::lround(t.pixel.x())));
+      normal_err.push_back(
+          std::acos(std::clamp(t.normal.dot(Eigen::Vector3d(n[0], n[1], n[2])), -1.0, 1.0)) * 180 /
+          M_PI);
+      normal_sigma.push_back(t.normal_sigma * 180 / M_PI);
     }
   }
   ASSERT_GE(err.size(), 200u);
+  // Not asserted: how far the texlets' normals are from the truth, and what they predict.
+  std::printf("median normal error %.1f deg, median normal_sigma %.1f deg\n", Median(normal_err),
+              Median(normal_sigma));
   const double median = Median(err);
   std::printf("%zu texlets, median depth error %.2f mm = %.3f%% of %.1f m\n", err.size(),
               median * 1000, 100 * median / GetParam().distance, GetParam().distance);
