@@ -3,7 +3,7 @@
 # measured when they were registered (README.md, "Known limits"). Remove an entry when it passes.
 ecvgrasp_test(texture_test
   SOURCES texture_scenes.cpp texture_case.cpp texture_gt_test.cpp texture_invariants_test.cpp
-          seams_test.cpp link_decisions_test.cpp surface_truth_test.cpp
+          seams_test.cpp link_decisions_test.cpp surface_truth_test.cpp texlet_test.cpp
   DEPS ecv_texture ecv_edges ecv_overlay_texture ecv_render_embree ecv_render_test_scenes ecv_scene
   KNOWN_FAILURES
     # demo/single_standing face 3: its best surface holds 39% of its 74 texlets (70% needed);
