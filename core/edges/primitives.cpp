@@ -12,6 +12,7 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <tuple>
+#include <vector>
 
 #include "core/common/units.h"
 #include "core/geometry/colour.h"
@@ -74,26 +75,38 @@ double StepAmplitude(double wavelength, double bandwidth) {
 // step-contrast units: channels (g, g * u / |u|, g * v / |u|), with the odd parts zero on the
 // Nyquist row and column (a real signal cannot carry them there). Both images of a pair (and
 // every frame of a size) share it.
-std::shared_ptr<const cv::Mat> FilterBank(int w, int h, double wavelength, double bandwidth) {
+//
+// Frequencies (u, v) with u = x / w for x <= w / 2, else (x - w) / w (likewise v). The bank is
+// even in u and v, its odd parts odd: column x > w / 2 holds column w - x's values with the u part
+// negated, row y > h / 2 row h - y's with the v part negated, which are exactly the values
+// computed there (IEEE negation is exact). So only the quarter x <= w / 2, y <= h / 2 is kept
+// (a quarter of the memory, whose fresh pages are a good part of this stage's time), and
+// BankRow reads a full row out of it.
+struct FilterBank {
+  int w = 0, h = 0;
+  cv::Mat quarter;  // (h / 2 + 1) x (w / 2 + 1), CV_32FC3
+};
+
+std::shared_ptr<const FilterBank> MakeFilterBank(int w, int h, double wavelength,
+                                                 double bandwidth) {
   static std::mutex mutex;
-  static std::map<std::tuple<int, int, double, double>, std::shared_ptr<const cv::Mat>> cache;
+  static std::map<std::tuple<int, int, double, double>, std::shared_ptr<const FilterBank>> cache;
   const auto key = std::make_tuple(w, h, wavelength, bandwidth);
   // Held while the bank is made: the two images of a pair ask at once, and one makes it.
   std::lock_guard<std::mutex> lock(mutex);
   const auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   const double norm = 1.0 / StepAmplitude(wavelength, bandwidth);
-  auto filter = std::make_shared<cv::Mat>(h, w, CV_32FC3);
-  // Frequencies (u, v) with u = x / w for x <= w / 2, else (x - w) / w (likewise v). The bank
-  // is even in u and v, its odd parts odd: columns x > w / 2 are the mirror of w - x with the
-  // u part negated, rows y > h / 2 the mirror of h - y with the v part negated, which are
-  // exactly the values computed there (IEEE negation is exact). A quarter is computed.
+  auto bank = std::make_shared<FilterBank>();
+  bank->w = w;
+  bank->h = h;
   const int half_w = w / 2, half_h = h / 2;
+  bank->quarter.create(half_h + 1, half_w + 1, CV_32FC3);
   cv::parallel_for_(cv::Range(0, half_h + 1), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
       const double vy = y / static_cast<double>(h);
       const bool nyquist_row = (h % 2 == 0 && y == half_h);
-      cv::Vec3f* row = filter->ptr<cv::Vec3f>(y);
+      cv::Vec3f* row = bank->quarter.ptr<cv::Vec3f>(y);
       for (int x = 0; x <= half_w; ++x) {
         const double ux = x / static_cast<double>(w);
         const double r = std::sqrt(ux * ux + vy * vy);
@@ -107,18 +120,25 @@ std::shared_ptr<const cv::Mat> FilterBank(int w, int h, double wavelength, doubl
             cv::Vec3f(static_cast<float>(g), nyquist_col ? 0.0f : static_cast<float>(g * ux / r),
                       nyquist_row ? 0.0f : static_cast<float>(g * vy / r));
       }
-      for (int x = half_w + 1; x < w; ++x) {
-        const cv::Vec3f& m = row[w - x];
-        row[x] = cv::Vec3f(m[0], -m[1], m[2]);
-      }
-      if (y == 0 || (h % 2 == 0 && y == half_h)) continue;
-      cv::Vec3f* mirror = filter->ptr<cv::Vec3f>(h - y);
-      for (int x = 0; x < w; ++x) mirror[x] = cv::Vec3f(row[x][0], row[x][1], -row[x][2]);
     }
   });
   if (cache.size() >= 8) cache.clear();  // a handful of image sizes per process at most
-  cache[key] = filter;
-  return filter;
+  cache[key] = bank;
+  return bank;
+}
+
+// Row y of the full w x h bank, written into `out` (w values).
+void BankRow(const FilterBank& bank, int y, cv::Vec3f* out) {
+  const int half_w = bank.w / 2, half_h = bank.h / 2;
+  const bool mirrored_row = y > half_h;
+  const cv::Vec3f* q = bank.quarter.ptr<cv::Vec3f>(mirrored_row ? bank.h - y : y);
+  for (int x = 0; x <= half_w; ++x) {
+    out[x] = mirrored_row ? cv::Vec3f(q[x][0], q[x][1], -q[x][2]) : q[x];
+  }
+  for (int x = half_w + 1; x < bank.w; ++x) {
+    const cv::Vec3f& m = out[bank.w - x];
+    out[x] = cv::Vec3f(m[0], -m[1], m[2]);
+  }
 }
 
 // Pixel-locking correction of the 3-point log-amplitude peak fit. Across an axis-aligned edge
@@ -192,6 +212,15 @@ double CorrectPeakFit(const std::vector<std::pair<double, double>>& table, doubl
   const auto lo = hi - 1;
   const double w = (t - lo->first) / std::max(1e-12, hi->first - lo->first);
   return lo->second + w * (hi->second - lo->second);
+}
+
+// std::lround for finite |v| < 2^31 (pixel coordinates), inline: half away from zero. The
+// truncation is exact and so is v minus it. libm's lround call was a tenth of the straightness
+// pass below.
+inline int RoundToInt(double v) {
+  const int i = static_cast<int>(v);
+  const double f = v - i;
+  return f >= 0.5 ? i + 1 : (f <= -0.5 ? i - 1 : i);
 }
 
 float Bilinear(const cv::Mat& m, double x, double y) {
@@ -397,18 +426,23 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
 
   cv::Mat spectrum;
   cv::dft(padded, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  const std::shared_ptr<const cv::Mat> bank = FilterBank(w, h, wavelength, bandwidth);
+  // Each buffer goes as soon as it is dead, so the next one reuses its pages: fresh pages (each
+  // one faulted in and zeroed by the kernel) are a good part of this stage's time.
+  padded.release();
+  const std::shared_ptr<const FilterBank> bank = MakeFilterBank(w, h, wavelength, bandwidth);
 
   // Spectra of (even + i odd_x) and of odd_y: even = G F, odd_j = i (u_j / |u|) G F, so
   // even + i odd_x has spectrum G F - (u / |u|) G F, and odd_y (a real signal) i (v / |u|) G F.
   // The first replaces F in place (each element is read before it is written): one spectrum
-  // fewer of fresh memory per image (the page faults are a good part of this stage's time).
+  // fewer of fresh memory per image.
   cv::Mat& spec_a = spectrum;
   cv::Mat spec_b(h, w, CV_32FC2);
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    std::vector<cv::Vec3f> bank_row(w);
     for (int y = rows.start; y < rows.end; ++y) {
       cv::Vec2f* f = spectrum.ptr<cv::Vec2f>(y);
-      const cv::Vec3f* g = bank->ptr<cv::Vec3f>(y);
+      BankRow(*bank, y, bank_row.data());
+      const cv::Vec3f* g = bank_row.data();
       cv::Vec2f* b = spec_b.ptr<cv::Vec2f>(y);
       for (int x = 0; x < w; ++x) {
         const cv::Vec2f fx = f[x];
@@ -422,14 +456,14 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
   cv::Mat out_b;
   cv::idft(spec_a, out_a, cv::DFT_SCALE);
   cv::idft(spec_b, out_b, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);  // conjugate-symmetric input
+  spec_b.release();
 
-  // One pass: the three components, the amplitude and the tensor products.
+  // The three components and the amplitude.
   MonogenicSignal m;
   m.even.create(grey.size(), CV_32F);
   m.odd_x.create(grey.size(), CV_32F);
   m.odd_y.create(grey.size(), CV_32F);
   m.amplitude.create(grey.size(), CV_32F);
-  cv::Mat ox2(grey.size(), CV_32F), oy2(grey.size(), CV_32F), oxy(grey.size(), CV_32F);
   cv::parallel_for_(cv::Range(0, grey.rows), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
       const cv::Vec2f* a = out_a.ptr<cv::Vec2f>(y + pad) + pad;
@@ -438,17 +472,30 @@ MonogenicSignal ComputeMonogenic(const cv::Mat& grey, double wavelength, double 
       float* ox = m.odd_x.ptr<float>(y);
       float* oy = m.odd_y.ptr<float>(y);
       float* amp = m.amplitude.ptr<float>(y);
-      float* pxx = ox2.ptr<float>(y);
-      float* pyy = oy2.ptr<float>(y);
-      float* pxy = oxy.ptr<float>(y);
       for (int x = 0; x < grey.cols; ++x) {
         e[x] = a[x][0];
         ox[x] = a[x][1];
         oy[x] = b[x];
+        const float xx = ox[x] * ox[x], yy = oy[x] * oy[x];
+        amp[x] = std::sqrt(e[x] * e[x] + xx + yy);
+      }
+    }
+  });
+  spectrum.release();
+  out_b.release();
+  // The tensor products, in the pages the spectra left.
+  cv::Mat ox2(grey.size(), CV_32F), oy2(grey.size(), CV_32F), oxy(grey.size(), CV_32F);
+  cv::parallel_for_(cv::Range(0, grey.rows), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const float* ox = m.odd_x.ptr<float>(y);
+      const float* oy = m.odd_y.ptr<float>(y);
+      float* pxx = ox2.ptr<float>(y);
+      float* pyy = oy2.ptr<float>(y);
+      float* pxy = oxy.ptr<float>(y);
+      for (int x = 0; x < grey.cols; ++x) {
         pxx[x] = ox[x] * ox[x];
         pyy[x] = oy[x] * oy[x];
         pxy[x] = ox[x] * oy[x];
-        amp[x] = std::sqrt(e[x] * e[x] + pxx[x] + pyy[x]);
       }
     }
   });
@@ -599,8 +646,8 @@ std::vector<EdgePrimitive2D> ExtractPrimitives(const cv::Mat& bgr,
       auto same_edge_at = [&](double fx, double fy) {
         for (int across = 0; across <= 2; ++across) {
           const double o = across == 0 ? 0.0 : (across == 1 ? 1.0 : -1.0);
-          const int x = static_cast<int>(std::lround(fx + o * c.nx));
-          const int y = static_cast<int>(std::lround(fy + o * c.ny));
+          const int x = RoundToInt(fx + o * c.nx);
+          const int y = RoundToInt(fy + o * c.ny);
           if (x < 0 || y < 0 || x >= cand_index.cols || y >= cand_index.rows) continue;
           const int idx = cand_index.at<int>(y, x);
           if (idx == 0) continue;
