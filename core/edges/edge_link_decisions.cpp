@@ -11,6 +11,7 @@
 
 #include "core/common/units.h"
 #include "core/geometry/colour.h"
+#include "core/io/json_file.h"
 
 namespace ecvgrasp {
 
@@ -62,14 +63,7 @@ std::array<long, N> Count(const List& list) {
 }
 
 // Shortest text of v rounded to 0.01 ("0.5", "12.34").
-std::string Num(double v) {
-  if (!std::isfinite(v)) return "nan";
-  std::string s = fmt::format("{:.2f}", std::round(v * 100) / 100);
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
-}
+std::string Num(double v) { return HundredthsText(v); }
 
 nlohmann::json Threshold(const char* option, double value, const char* unit) {
   return {{"option", option}, {"value", value}, {"unit", unit}};

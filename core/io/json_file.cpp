@@ -51,6 +51,34 @@ double JsonFloat(float v) {
   return read.ec == std::errc() && static_cast<float>(d) == v ? d : v;
 }
 
+std::string HundredthsText(double v) {
+  if (!std::isfinite(v)) return "nan";
+  const double k = std::round(v * 100);  // v in hundredths
+  if (!(std::abs(k) < 1e15)) {
+    // Far beyond any distance or angle: fmt's fixed form of k / 100, trimmed.
+    std::string s = fmt::format("{:.2f}", k / 100);
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    if (s == "-0") s = "0";
+    return s;
+  }
+  // k / 100 as a double lies within 1e-13 of the decimal k / 100, so its fixed two-decimal
+  // form (what the fmt branch above writes) is k's digits with a point before the last two:
+  // written from the integer directly, a tenth of the time of formatting a double.
+  const long long n = static_cast<long long>(k);
+  if (n == 0) return "0";
+  const unsigned long long a = n < 0 ? 0ULL - static_cast<unsigned long long>(n) : n;
+  std::string s = n < 0 ? "-" : "";
+  s += std::to_string(a / 100);
+  const unsigned hundredths = static_cast<unsigned>(a % 100);
+  if (hundredths != 0) {
+    s += '.';
+    s += static_cast<char>('0' + hundredths / 10);
+    if (hundredths % 10 != 0) s += static_cast<char>('0' + hundredths % 10);
+  }
+  return s;
+}
+
 void WriteTextFile(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
   out << text;

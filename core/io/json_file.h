@@ -30,6 +30,10 @@ void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& j,
 // doubles) and a reader gets the same float back.
 double JsonFloat(float v);
 
+// Shortest text of v rounded to 0.01: "0.5", "12.34", "-3", "0" (never "-0"), "nan" for a
+// non-finite v. The link records' distances and angles.
+std::string HundredthsText(double v);
+
 // Writes text; throws WorkError on failure.
 void WriteTextFile(const std::filesystem::path& file, const std::string& text);
 

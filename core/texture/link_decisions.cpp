@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/geometry/colour.h"
+#include "core/io/json_file.h"
 
 namespace ecvgrasp {
 
@@ -40,16 +41,8 @@ std::array<long, kLinkFates> Count(const List& links) {
   return n;
 }
 
-// Shortest text of v rounded to 0.01 ("0.5", "12.34", "-0").
-std::string Num(double v) {
-  if (!std::isfinite(v)) return "nan";
-  const double r = std::round(v * 100) / 100;
-  std::string s = fmt::format("{:.2f}", r);
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
-}
+// Shortest text of v rounded to 0.01 ("0.5", "12.34").
+std::string Num(double v) { return HundredthsText(v); }
 
 nlohmann::json Threshold(const char* option, double value, const char* unit) {
   return {{"option", option}, {"value", value}, {"unit", unit}};

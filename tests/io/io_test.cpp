@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -357,6 +358,38 @@ TEST(Json, FloatsAreShortAndReadBackExactlyCompactHasNoWhitespace) {
   WriteJsonFile(dir / "i.json", j);
   EXPECT_EQ(ReadJsonFile(dir / "i.json"), j);
   EXPECT_NE(testing::Slurp(dir / "i.json").find("\n \"a\": [\n"), std::string::npos);
+}
+
+// HundredthsText writes exactly what fmt's "{:.2f}" of the value rounded to hundredths gives,
+// trimmed of trailing zeros (the link records' former formatting), for a fixed-seed sample of
+// magnitudes from 1e-4 to 1e17, both signs, and the edge cases.
+TEST(Json, HundredthsTextIsTheTrimmedFixedFormOfTheRoundedValue) {
+  auto reference = [](double v) {
+    if (!std::isfinite(v)) return std::string("nan");
+    std::string s = fmt::format("{:.2f}", std::round(v * 100) / 100);
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    if (s == "-0") s = "0";
+    return s;
+  };
+  EXPECT_EQ(HundredthsText(0.5), "0.5");
+  EXPECT_EQ(HundredthsText(12.344), "12.34");
+  EXPECT_EQ(HundredthsText(-0.001), "0");
+  EXPECT_EQ(HundredthsText(-3.05), "-3.05");
+  EXPECT_EQ(HundredthsText(7.0), "7");
+  EXPECT_EQ(HundredthsText(std::nan("")), "nan");
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> exponent(-4, 17), unit(0, 1);
+  for (int i = 0; i < 200000; ++i) {
+    const double magnitude = std::pow(10.0, exponent(rng));
+    // Values near a half-hundredth too, where the rounding decides.
+    const double v = (i % 3 == 0 ? (std::floor(magnitude * 100) + 0.5) / 100 : magnitude) *
+                     (unit(rng) < 0.5 ? -1 : 1);
+    ASSERT_EQ(HundredthsText(v), reference(v)) << fmt::format("{:.17g}", v);
+  }
+  for (double v : {0.0, -0.0, 0.004999, 0.005, -0.005, 99.995, 1e13, 1e15, -1e15, 1e300}) {
+    EXPECT_EQ(HundredthsText(v), reference(v)) << v;
+  }
 }
 
 TEST(StagedOutput, NothingIsLeftWithoutCommitAndForeignFoldersAreKept) {
