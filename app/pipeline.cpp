@@ -2,7 +2,9 @@
 #include "app/pipeline.h"
 
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include <chrono>
 #include <exception>
@@ -97,16 +99,33 @@ struct StageOutputs {
   std::vector<ReportTable> tables;
 };
 
-StageOutputs CollectStageOutputs(const PipelineStage& stage, const PipelineState& state,
-                                 bool draw_layers) {
-  StageOutputs out;
-  if (stage.to_json) stage.to_json(state, out.hierarchy);
-  if (stage.files) out.files = stage.files(state);
-  if (stage.raw_files) out.raw_files = stage.raw_files(state);
-  if (draw_layers && stage.layers) out.layers = stage.layers(state);
-  if (draw_layers && stage.tables) out.tables = stage.tables(state);
-  if (draw_layers && stage.page_data) out.page_data = stage.page_data(state);
-  return out;
+// One part of what a stage adds (0: hierarchy keys, 1: files, 2: raw files, 3: layers,
+// 4: tables, 5: page data) into its member of `out`. The parts are independent, so each is a
+// task of its own: the edge stage's hierarchy keys and its edge_links.json, the two largest
+// records, are then built side by side instead of one after the other.
+constexpr size_t kStageOutputParts = 6;
+void CollectStageOutput(const PipelineStage& stage, const PipelineState& state, bool draw_layers,
+                        size_t part, StageOutputs& out) {
+  switch (part) {
+    case 0:
+      if (stage.to_json) stage.to_json(state, out.hierarchy);
+      break;
+    case 1:
+      if (stage.files) out.files = stage.files(state);
+      break;
+    case 2:
+      if (stage.raw_files) out.raw_files = stage.raw_files(state);
+      break;
+    case 3:
+      if (draw_layers && stage.layers) out.layers = stage.layers(state);
+      break;
+    case 4:
+      if (draw_layers && stage.tables) out.tables = stage.tables(state);
+      break;
+    case 5:
+      if (draw_layers && stage.page_data) out.page_data = stage.page_data(state);
+      break;
+  }
 }
 
 template <class T>
@@ -230,9 +249,15 @@ AnalysisResult AnalyzeFrame(const StereoFrame& frame, const PipelineOptions& opt
   std::vector<StageOutputs> outputs(stages.size());
   std::exception_ptr failed_2d;
   try {
-    tbb::parallel_for(size_t(0), stages.size(), [&](size_t i) {
-      outputs[i] = CollectStageOutputs(stages[i], state, draw_layers);
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, stages.size() * kStageOutputParts, 1),
+        [&](const tbb::blocked_range<size_t>& r) {
+          for (size_t k = r.begin(); k < r.end(); ++k) {
+            const size_t i = k / kStageOutputParts;
+            CollectStageOutput(stages[i], state, draw_layers, k % kStageOutputParts, outputs[i]);
+          }
+        },
+        tbb::simple_partitioner());
   } catch (...) {
     failed_2d = std::current_exception();
   }
