@@ -217,7 +217,7 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
       WriteJsonFile(staged.path() / "render.json", RenderInfo(*scene->scene, options));
     }
   }
-  const AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/false);
+  AnalysisResult result = AnalyzeFrame(frame, options, /*draw_layers=*/false);
   // The files are independent: written side by side (hierarchy.json takes the longest).
   const fs::path& dir = staged.path();
   tbb::task_group writes;
@@ -232,6 +232,11 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
   writes.wait();  // rethrows a failed write's exception
   staged.Commit();
   spdlog::info("wrote {}", (staged.final_path() / "hierarchy.json").string());
+  // The process exits after this command (main returns): its records, a million small JSON
+  // nodes, are left to the exit rather than freed one at a time (2% of the command's CPU, on
+  // the critical path). Held by a static, so they stay reachable for leak checkers.
+  static const AnalysisResult* const kept_until_exit = new AnalysisResult(std::move(result));
+  static_cast<void>(kept_until_exit);
 }
 
 namespace {
