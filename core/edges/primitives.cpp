@@ -223,7 +223,7 @@ inline int RoundToInt(double v) {
   return f >= 0.5 ? i + 1 : (f <= -0.5 ? i - 1 : i);
 }
 
-float Bilinear(const cv::Mat& m, double x, double y) {
+inline float Bilinear(const cv::Mat& m, double x, double y) {
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
   const int xa = std::clamp(x0, 0, m.cols - 1), xb = std::clamp(x0 + 1, 0, m.cols - 1);
   const int ya = std::clamp(y0, 0, m.rows - 1), yb = std::clamp(y0 + 1, 0, m.rows - 1);
