@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/core/utility.hpp>
 #include <unordered_map>
 
 #include "core/common/errors.h"
@@ -282,23 +283,24 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
   const PinholeCamera& cam = rig.camera;
   const PinholeCamera right_cam = rig.RightCamera();
 
-  std::vector<LineSegment3D> out;
-  for (const Feature& f : fl) {
+  // Each left feature's match depends on the features alone: the features in parallel, each
+  // into its own slot, kept in the features' order (the result does not depend on threads).
+  auto match = [&](const Feature& f, LineSegment3D& s) {
     const EdgePrimitive2D& p = *f.p;
     const double sin_o = std::abs(std::sin(p.orientation));
-    if (sin_o < min_sin) continue;  // nearly parallel to the epipolar lines: ambiguous
+    if (sin_o < min_sin) return false;  // nearly parallel to the epipolar lines: ambiguous
     const Best fwd = FindBest(f, true, fr, half_extent, d_min, d_max, options, other_min_sin);
-    if (fwd.feature < 0) continue;
-    if (std::isfinite(fwd.second_cost) && !(fwd.cost < options.ratio * fwd.second_cost)) continue;
+    if (fwd.feature < 0) return false;
+    if (std::isfinite(fwd.second_cost) && !(fwd.cost < options.ratio * fwd.second_cost))
+      return false;
     // Left-right consistency: the right primitive's best left match gives the same disparity.
     const Feature& g = fr[fwd.feature];
     const Best back = FindBest(g, false, fl, half_extent, d_min, d_max, options, other_min_sin);
     if (back.feature < 0 || std::abs(back.disparity - fwd.disparity) > options.lr_tolerance) {
-      continue;
+      return false;
     }
     const EdgePrimitive2D& q = *g.p;
 
-    LineSegment3D s;
     s.disparity = fwd.disparity;
     s.position = rig.Triangulate(p.position.x(), p.position.y(), fwd.disparity);
     // Z = f B / (d + doffs): dZ / dd = Z^2 / (f B).
@@ -317,7 +319,7 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
     const Eigen::Vector3d nr = right_cam.RayZ1(ql.x() - tr.x(), ql.y() - tr.y())
                                    .cross(right_cam.RayZ1(ql.x() + tr.x(), ql.y() + tr.y()));
     Eigen::Vector3d dir = nl.cross(nr);
-    if (dir.norm() < 1e-12) continue;
+    if (dir.norm() < 1e-12) return false;
     dir.normalize();
     const Eigen::Vector3d ahead = s.position + 0.01 * s.position.z() * dir;
     if (ahead.z() > 0 && (cam.Project(ahead) - p.position).dot(tl) < 0) dir = -dir;
@@ -341,8 +343,16 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
         std::isfinite(fwd.second_cost) ? std::clamp(1 - fwd.cost / fwd.second_cost, 0.0, 1.0) : 1;
     const double epipolar = std::clamp((sin_o - min_sin) / (1 - min_sin) * 2 + 0.3, 0.0, 1.0);
     s.confidence = std::min(p.confidence, q.confidence) * quality * (0.5 + 0.5 * margin) * epipolar;
-    if (s.confidence < options.min_confidence) continue;
-    out.push_back(s);
+    return !(s.confidence < options.min_confidence);
+  };
+  std::vector<LineSegment3D> found(fl.size());
+  std::vector<char> matched(fl.size(), 0);
+  cv::parallel_for_(cv::Range(0, static_cast<int>(fl.size())), [&](const cv::Range& r) {
+    for (int k = r.start; k < r.end; ++k) matched[k] = match(fl[k], found[k]) ? 1 : 0;
+  });
+  std::vector<LineSegment3D> out;
+  for (size_t k = 0; k < fl.size(); ++k) {
+    if (matched[k]) out.push_back(std::move(found[k]));
   }
   return options.min_support > 0 ? KeepSupported(std::move(out), options, spacing_hint, min_sin)
                                  : out;
