@@ -128,7 +128,7 @@ PipelineStage TextureStage() {
     state.texture_disparity.reset();
     timings_ms = state.texture->timings_ms;
   };
-  // Dense disparity needs the pair alone: it runs beside the edge branch.
+  // Dense disparity and the texlets on it need the pair alone: they run beside the edge branch.
   s.prepare = [](const PipelineOptions& options, PipelineState& state) {
     state.texture_disparity = ComputeTextureDisparity(state.frame, options.texture);
   };

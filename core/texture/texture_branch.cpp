@@ -43,7 +43,10 @@ TextureDisparity ComputeTextureDisparity(const StereoFrame& frame,
   d.disparity_range = DisparityRangeFor(frame.rig, options.disparity);
   d.disparity = ComputeDisparity(frame.left, frame.right, frame.rig, options.disparity);
   timer.Done("disparity");
-  d.ms = ms.back().second;
+  d.texlets = ExtractTexlets(frame.left, d.disparity, frame.rig, options.texlets);
+  timer.Done("texlets");
+  d.ms = ms[0].second;
+  d.texlets_ms = ms[1].second;
   return d;
 }
 
@@ -59,10 +62,10 @@ TextureBranchResult RunTextureBranch(const StereoFrame& frame, const TextureBran
   r.disparity_range = disparity->disparity_range;
   r.disparity = std::move(disparity->disparity);
   r.timings_ms.emplace_back("disparity", disparity->ms);
+  r.timings_ms.emplace_back("texlets", disparity->texlets_ms);
   StageTimer timer(r.timings_ms);
   r.grid = HexGrid::For(frame.left.cols, frame.left.rows, options.texlets);
-  r.texlets = ExtractTexlets(frame.left, r.disparity, frame.rig, options.texlets);
-  timer.Done("texlets");
+  r.texlets = std::move(disparity->texlets);
   if (edges.contours && edges.segments) {
     r.seams =
         FindSeams(*edges.contours, *edges.segments, r.texlets, r.grid, frame.rig, options.seams);

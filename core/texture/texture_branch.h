@@ -69,12 +69,15 @@ struct EdgeFeatures {
   const std::vector<Contour>* contours = nullptr;
 };
 
-// The branch's first step, dense disparity, which needs the pair alone: a caller can run it
-// beside the edge branch and hand it to RunTextureBranch (the result is the same).
+// The branch's first steps, dense disparity and the texlets on it, which need the pair alone:
+// a caller can run them beside the edge branch and hand them to RunTextureBranch (the result is
+// the same).
 struct TextureDisparity {
   cv::Mat disparity;                     // as TextureBranchResult::disparity
   DisparitySearchRange disparity_range;  // as TextureBranchResult::disparity_range
   double ms = 0;                         // wall-clock ms it took
+  std::vector<Texlet> texlets;           // as TextureBranchResult::texlets
+  double texlets_ms = 0;                 // wall-clock ms they took
 };
 TextureDisparity ComputeTextureDisparity(const StereoFrame& frame,
                                          const TextureBranchOptions& options);
