@@ -53,6 +53,10 @@ void TexletOptions::Check() const {
   if (!(normal_support_rms_ratio >= 1 && std::isfinite(normal_support_rms_ratio))) {
     Fail("normal_support_rms_ratio", fmt::format("must be >= 1, got {}", normal_support_rms_ratio));
   }
+  if (!(normal_support_position_sigmas >= 0 && std::isfinite(normal_support_position_sigmas))) {
+    Fail("normal_support_position_sigmas",
+         fmt::format("must be >= 0, got {}", normal_support_position_sigmas));
+  }
   if (!(disparity_sigma >= 0 && std::isfinite(disparity_sigma))) {
     Fail("disparity_sigma", fmt::format("must be >= 0 px, got {}", disparity_sigma));
   }
@@ -376,13 +380,15 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     // can allow for (link_noise_sigmas of it above link_max_angle_deg), refit the plane to the
     // valid pixels within a reach growing by half a cell radius up to normal_support radii that
     // lie on the latest plane (within inlier_tolerance), while that plane fits about as well as
-    // the cell's (normal_support_rms_ratio); the position, disparity and depth_sigma stay the
-    // cell's own, and the wider plane is pinned to them.
+    // the cell's (normal_support_rms_ratio); the wider plane is pinned to the cell's disparity
+    // at its centroid (until normal_support_position_sigmas, below, lets it move).
     const double cell_var =
         std::max(ss / std::max(1, inliers - 3), options.disparity_sigma * options.disparity_sigma);
     const double max_sigma =
         options.link_max_angle_deg * kDegToRad / std::max(1.0, options.link_noise_sigmas);
     DisparityPlane wide = plane;
+    Eigen::Matrix3d wide_cov = cov;
+    bool grew = false;
     for (double reach_radii = std::min(1.5, options.normal_support);
          t.normal_sigma > max_sigma && reach_radii > 1;
          reach_radii = reach_radii < options.normal_support
@@ -416,19 +422,41 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
       if (wide_var > std::pow(options.normal_support_rms_ratio, 2) * cell_var) {
         break;
       }
-      const Eigen::Matrix3d wide_cov =
+      const Eigen::Matrix3d next_cov =
           SampleVariance(wide_ss, static_cast<int>(px.size()), options.disparity_sigma) *
           next.normal_matrix.inverse();
       DisparityPlane pinned = next;  // through the cell's own disparity at its centroid
       pinned.k = d_at - next.a * (centroid.x() - centre.x()) - next.b * (centroid.y() - centre.y());
       Eigen::Vector3d normal;
       double normal_sigma = 0;
-      if (!NormalOfPlane(pinned, wide_cov, rig, t.position, normal, normal_sigma)) {
+      if (!NormalOfPlane(pinned, next_cov, rig, t.position, normal, normal_sigma)) {
         break;
       }
       wide = next;
+      wide_cov = next_cov;
+      grew = true;
       t.normal = normal;
       t.normal_sigma = normal_sigma;
+    }
+    // The wider plane's disparity at the centroid, where it agrees with the cell's within
+    // normal_support_position_sigmas of the cell's own noise: its many pixels average out noise
+    // the cell alone cannot (and a plane that disagrees more took in another surface).
+    if (grew && options.normal_support_position_sigmas > 0) {
+      const double d_wide = wide.At(centroid.x(), centroid.y());
+      const double cell_sigma = std::sqrt(std::max(0.0, at.dot(cov * at)));
+      const Eigen::Vector3d wide_at(centroid.x() - wide.u0, centroid.y() - wide.v0, 1.0);
+      Eigen::Vector3d normal;
+      double normal_sigma = 0;
+      if (std::abs(d_wide - d_at) <= options.normal_support_position_sigmas * cell_sigma &&
+          d_wide + rig.doffs > 0 &&
+          NormalOfPlane(wide, wide_cov, rig, t.position, normal, normal_sigma)) {
+        t.disparity = d_wide;
+        t.position = rig.Triangulate(centroid.x(), centroid.y(), d_wide);
+        t.depth_sigma = t.position.z() * std::sqrt(std::max(0.0, wide_at.dot(wide_cov * wide_at))) /
+                        (d_wide + rig.doffs);
+        t.normal = normal;
+        t.normal_sigma = normal_sigma;
+      }
     }
     out = std::move(t);
     return true;

@@ -30,7 +30,8 @@ struct TexletOptions {
   // for) refits its plane to the valid pixels on it (within inlier_tolerance of the latest
   // plane) within a reach growing by half a cell radius, until its normal_sigma fits, the reach
   // is this, or the wider plane fits worse than the cell's (normal_support_rms_ratio). Its
-  // position, disparity and depth_sigma stay the cell's own. Near, well-textured texlets keep
+  // position, disparity and depth_sigma stay the cell's own (but see
+  // normal_support_position_sigmas). Near, well-textured texlets keep
   // the cell alone; at 2-3 m and 640x480 one cell's normal is mostly noise (29 / 48 deg median
   // error on the scale suite). A fixed support of 2 moved two GraspDemo checks past their
   // thresholds, as does this one without the RMS stop: near a fold the wider plane takes in the
@@ -39,6 +40,13 @@ struct TexletOptions {
   // Ratio: the adaptive support stops growing when the wider plane's RMS disparity residual
   // exceeds this times the cell's (at least disparity_sigma): it reaches over a fold.
   double normal_support_rms_ratio = 1.5;
+  // Sigmas: a texlet whose support widened takes its disparity, position, depth_sigma and normal
+  // from the wider plane (unpinned) where that plane's disparity at the cell's centroid is within
+  // this many of the cell's own disparity noise of the cell's; farther off, it took in another
+  // surface and the cell's own stay. 0 = always the cell's own. On the scale suite (640x480) 3
+  // takes the median texlet depth error at 1.2 / 2 / 3 m from 1.28 / 7.0 / 26.2 mm to 0.41 / 3.9 /
+  // 22.5 mm and the table at 2 m from 19% to 77% in one surface.
+  double normal_support_position_sigmas = 3.0;
   // A 3D link survives when the centres are at most this many grid spacings apart, the
   // spacing being the 3D length of one cell step at the pair's mean depth.
   double link_max_spacings = 3.0;
@@ -75,6 +83,9 @@ struct TexletOptions {
     v("normal_support_rms_ratio", normal_support_rms_ratio,
       "ratio: wider plane's RMS residual over the cell's that stops the support growing; "
       "in [1, inf)");
+    v("normal_support_position_sigmas", normal_support_position_sigmas,
+      "sigmas: a widened texlet's disparity comes from the wider plane when within this many of "
+      "the cell's noise (0 = always the cell's); in [0, inf)");
     v("link_max_spacings", link_max_spacings,
       "grid spacings: max 3D distance of a link; in (0, inf)");
     v("link_use_orientation", link_use_orientation, "links also need similar normals");
@@ -101,7 +112,7 @@ struct Texlet {
   Eigen::Vector2d cell_centre = Eigen::Vector2d::Zero();  // px, left image, the hexagon centre
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();        // px, centroid of the pixels used in 3D
   Eigen::Vector3f colour = Eigen::Vector3f::Zero();       // linear RGB mean over the cell
-  double disparity = 0;       // px at `pixel` (from the cell's disparity plane)
+  double disparity = 0;       // px at `pixel` (the cell's disparity plane, or its widened one)
   double valid_fraction = 0;  // of the cell's pixels with a valid disparity
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, left camera frame
   Eigen::Vector3d normal = -Eigen::Vector3d::UnitZ();  // unit, towards the camera

@@ -31,21 +31,23 @@ ecvgrasp_test(scale_test
     Boxes/ScaleSuite.EveryBoxFaceIsOneSurface/boxes_2m_640x480
     Boxes/ScaleSuite.EveryBoxFaceIsOneSurface/boxes_3m_640x480
     Boxes/ScaleSuite.EveryBoxFaceIsOneSurface/boxes_3m_2048x1536
-    # Table share at 640x480: 19.4% (2 m), 9.5% (3 m) with the adaptive normal support; 5.4%,
-    # 4.3% before it; 2.7%, 2.2% before the noise allowance (1.2 m: 16.6% -> 96.5% -> 98.8%;
-    # 3 m 2048x1536: 80.4% -> 94.9% -> 95.6%, both pass). Far away, SGBM's sub-pixel
+    # Table share at 640x480: 76.8% (2 m), 6.5% (3 m) with widened texlets' positions from their
+    # wider plane; 19.4%, 9.5% with the adaptive normal support alone; 5.4%, 4.3% before it;
+    # 2.7%, 2.2% before the noise allowance (1.2 m: 16.6% -> 96.5% -> 98.8% -> 99.0%; 3 m
+    # 2048x1536: 80.4% -> 94.9% -> 95.6%, both pass). Far away, SGBM's sub-pixel
     # disparities lock to whole pixels (a third within 1/32 px of one at 3 m): the texlet
     # normals' errors are that bias, correlated over the wider support (43.6 deg median at 3 m).
     Boxes/ScaleSuite.TableIsOneSurface/boxes_2m_640x480
     Boxes/ScaleSuite.TableIsOneSurface/boxes_3m_640x480
-    # Median texlet depth error 26.2 mm = 0.87% of 3 m (640x480).
+    # Median texlet depth error 22.5 mm = 0.75% of 3 m (640x480; 26.2 mm = 0.87% before widened
+    # texlets took their position from their wider plane).
     Boxes/ScaleSuite.MedianTexletDepthErrorUnderHalfAPercent/boxes_3m_640x480
     # Median segment depth error 44.9 mm = 1.50% of 3 m (640x480; 1.65% before primitives were
     # placed on their fitted line, 1.53% before matching.min_support 2 -> 3). Most segments are
     # on the table's wood, whose 8 mm rings are 1.5 px apart there: a quarter of them are matched
     # a ring off. 2 m passes: 0.65 -> 0.53 -> 0.47%.
     Boxes/ScaleSuite.MedianSegmentDepthErrorUnderHalfAPercent/boxes_3m_640x480
-    # The board's best surface holds 66.2% of its 2031 texlets (51.6% before the adaptive
-    # normal support, 40.4% before the allowance; surfaces.noise_sigmas = 2 gives 77.6%, 94.6%
+    # The board's best surface holds 73.4% of its 2031 texlets (66.2% before widened texlets'
+    # positions, 51.6% before the adaptive normal support, 40.4% before the allowance; surfaces.noise_sigmas = 2 gives 77.6%, 94.6%
     # before, but joins box faces with the table).
     ScaleBoard.BoardIsOneSurface)

@@ -74,21 +74,29 @@ struct Compared {
   std::vector<Texlet> alone;  // normal_support 1: the cell alone
   std::vector<Texlet> adaptive;
 };
-Compared Extract(const StereoRig& rig, const cv::Mat& disparity) {
+Compared Extract(const StereoRig& rig, const cv::Mat& disparity,
+                 const TexletOptions& adaptive = TexletOptions{}) {
   const cv::Mat grey(rig.camera.height, rig.camera.width, CV_8UC3, cv::Scalar(128, 128, 128));
   TexletOptions alone;
   alone.normal_support = 1;
   Compared c{ExtractTexlets(grey, disparity, rig, alone),
-             ExtractTexlets(grey, disparity, rig, TexletOptions{})};
+             ExtractTexlets(grey, disparity, rig, adaptive)};
   return c;
+}
+
+// Depth error (m) of a texlet against the plane along its pixel's ray.
+double DepthError(const StereoRig& rig, const Plane& plane, const Texlet& t) {
+  const PinholeCamera& cam = rig.camera;
+  const Eigen::Vector3d ray((t.pixel.x() - cam.cx) / cam.fx, (t.pixel.y() - cam.cy) / cam.fy, 1);
+  return std::abs(t.position.z() + plane.e / plane.n.dot(ray));
 }
 
 const Eigen::Vector3d kTilted = Eigen::Vector3d(0.0, -std::sin(0.5), -std::cos(0.5));
 
 // 3 m away at 640x480 one cell (3 px radius) sees 0.3 px of noise as tens of degrees of tilt;
-// the adaptive support takes it under the links' angle test while each texlet's position,
-// disparity and depth noise stay its cell's.
-TEST(Texlets, FarNoisyPlaneGetsNormalsFromAWiderSupportAndKeepsItsPositions) {
+// the adaptive support cuts that error to a few degrees, and its wider plane (which agrees with
+// the cell's within the cell's noise here) gives a better depth too.
+TEST(Texlets, FarNoisyPlaneGetsNormalsAndDepthsFromAWiderSupport) {
   const StereoRig rig = Rig(640, 480, 550);
   const Plane plane = PlaneThrough(kTilted, 3.0);
   const cv::Mat d = PlaneDisparity(
@@ -96,15 +104,16 @@ TEST(Texlets, FarNoisyPlaneGetsNormalsFromAWiderSupportAndKeepsItsPositions) {
   const Compared c = Extract(rig, d);
   ASSERT_GT(c.alone.size(), 2000u);
   ASSERT_EQ(c.alone.size(), c.adaptive.size());
-  std::vector<double> err_alone, err_adaptive, sigma_alone, sigma_adaptive;
+  std::vector<double> err_alone, err_adaptive, sigma_alone, sigma_adaptive, depth_alone,
+      depth_adaptive;
   for (size_t i = 0; i < c.alone.size(); ++i) {
     const Texlet& a = c.alone[i];
     const Texlet& b = c.adaptive[i];
     ASSERT_EQ(a.grid_row, b.grid_row);
     ASSERT_EQ(a.grid_col, b.grid_col);
-    EXPECT_EQ(a.position, b.position);
-    EXPECT_EQ(a.disparity, b.disparity);
-    EXPECT_EQ(a.depth_sigma, b.depth_sigma);
+    ASSERT_EQ(a.pixel, b.pixel);
+    depth_alone.push_back(DepthError(rig, plane, a));
+    depth_adaptive.push_back(DepthError(rig, plane, b));
     err_alone.push_back(AngleDeg(a.normal, plane.n));
     err_adaptive.push_back(AngleDeg(b.normal, plane.n));
     sigma_alone.push_back(a.normal_sigma * kRadToDeg);
@@ -123,6 +132,30 @@ TEST(Texlets, FarNoisyPlaneGetsNormalsFromAWiderSupportAndKeepsItsPositions) {
   // Its own estimate of that noise falls with it (it counts neighbouring pixels as correlated,
   // as the matcher's are, so with this independent noise it stays above the true error).
   EXPECT_LT(Median(sigma_adaptive), 0.25 * Median(sigma_alone));
+  std::printf("depth error median: cell alone %.1f mm, adaptive %.1f mm\n",
+              1000 * Median(depth_alone), 1000 * Median(depth_adaptive));
+  EXPECT_LT(Median(depth_adaptive), 0.6 * Median(depth_alone));
+}
+
+// normal_support_position_sigmas = 0: a widened texlet keeps its cell's position, disparity and
+// depth noise; only its normal comes from the wider support.
+TEST(Texlets, WithoutTheWidePositionTexletsKeepTheirCellsPositions) {
+  const StereoRig rig = Rig(640, 480, 550);
+  const Plane plane = PlaneThrough(kTilted, 3.0);
+  const cv::Mat d = PlaneDisparity(
+      rig, [&](int) -> const Plane& { return plane; }, 0.3, 7);
+  TexletOptions cell_positions;
+  cell_positions.normal_support_position_sigmas = 0;
+  const Compared c = Extract(rig, d, cell_positions);
+  ASSERT_EQ(c.alone.size(), c.adaptive.size());
+  int widened = 0;
+  for (size_t i = 0; i < c.alone.size(); ++i) {
+    EXPECT_EQ(c.alone[i].position, c.adaptive[i].position);
+    EXPECT_EQ(c.alone[i].disparity, c.adaptive[i].disparity);
+    EXPECT_EQ(c.alone[i].depth_sigma, c.adaptive[i].depth_sigma);
+    widened += c.alone[i].normal != c.adaptive[i].normal;
+  }
+  EXPECT_GT(widened, static_cast<int>(c.alone.size()) / 2);
 }
 
 // Near and clean, a cell's own normal is within the angle test's noise: nothing widens.
