@@ -95,7 +95,8 @@ function ecvLayerFile(id) {
       });
       var label = el('label');
       label.appendChild(box);
-      label.appendChild(el('span', null, { 'class': 'swatch', style: 'background-color: ' + (colours[f] || '#000') }));
+      label.appendChild(el('span', null, { 'class': 'swatch', style: 'background-color: ' + (colours[f] || '#000'),
+                                           'data-coloured': colours[f] ? 'yes' : 'no' }));
       var t = info.thresholds[f];
       label.appendChild(document.createTextNode(f + ': ' + n + (t ? ' (' + t.option + ' = ' + t.value + ')' : '')));
       legend.appendChild(label);
@@ -358,7 +359,7 @@ function ecvLayerFile(id) {
   var colours = {
     'kept': '#b0b0b0', 'short chain': '#fdd835', 'end taken': '#6d4c41', 'coincident': '#000000',
     'distance': '#1e88e5', 'angle': '#e53935', 'direction change': '#fb8c00', 'colour': '#43a047',
-    'collinear': '#8e24aa', 'coplanarity angle': '#e53935'
+    'collinear': '#8e24aa', 'coplanarity angle': '#e53935', 'off-plane between': '#00acc1'
   };
   function el(tag, text, attrs) {
     var e = document.createElement(tag);
@@ -441,7 +442,8 @@ function ecvLayerFile(id) {
       input.addEventListener('change', function () { groups[kind][f].style.display = input.checked ? '' : 'none'; });
       var label = el('label');
       label.appendChild(input);
-      label.appendChild(el('span', null, { 'class': 'swatch', style: 'background-color: ' + (colours[f] || '#000') }));
+      label.appendChild(el('span', null, { 'class': 'swatch', style: 'background-color: ' + (colours[f] || '#000'),
+                                           'data-coloured': colours[f] ? 'yes' : 'no' }));
       var t = info.thresholds[f];
       label.appendChild(document.createTextNode(f + ': ' + n + (t ? ' (' + t.option + ' = ' + t.value + ')' : '')));
       legend.appendChild(label);
@@ -468,7 +470,7 @@ function ecvLayerFile(id) {
     }
     return text;
   }
-  // [a, b, fate, distance_mm, joining_deg, coplanarity_deg, colour]
+  // [a, b, fate, distance_mm, joining_deg, coplanarity_deg, colour, points_between, off_plane_between]
   function describePair(r) {
     var f = kinds.pair.fates[r[2]];
     var text = 'contours ' + r[0] + '–' + r[1] + ': ' + (f === 'kept' ? 'a contour pair' : 'cut by ' + f);
@@ -479,6 +481,14 @@ function ecvLayerFile(id) {
               pt['coplanarity angle'].option + ' = ' + pt['coplanarity angle'].value;
       if (f !== 'coplanarity angle') {
         text += ', colour ' + fmt(r[6], 1) + ' Delta E ' + (r[6] > pt.colour.value ? '>' : '≤') + ' ' + pt.colour.option + ' = ' + pt.colour.value;
+      }
+      // Tested only off the table: points of other contours seen between the two, and how many of
+      // them lie off the common plane (no surface between when there are enough).
+      var ob = pt['off-plane between'];
+      if (r.length > 8 && ob) {
+        text += '; ' + r[8] + ' of ' + r[7] + ' contour points seen between them off their plane by > ' + ob.off_plane.value +
+                ' mm (' + ob.off_plane.option + ', widened by ' + ob.noise.value + ' depth sigmas) ' +
+                (r[8] >= ob.value ? '≥' : '<') + ' ' + ob.option + ' = ' + ob.value;
       }
     }
     return text;
@@ -491,7 +501,7 @@ function ecvLayerFile(id) {
     contourOf.forEach(function (k, i) { if (k === c) members.push(i); });
     panel.appendChild(el('h3', 'Contour ' + c + ' (' + members.length + ' segments)'));
     var pairs = rows.pair.filter(function (r) { return (r[0] === c || r[1] === c) && kinds.pair.fates[r[2]] !== 'distance'; });
-    var order = { 'kept': 0, 'colour': 1, 'coplanarity angle': 2, 'collinear': 3 };
+    var order = { 'kept': 0, 'off-plane between': 1, 'colour': 2, 'coplanarity angle': 3, 'collinear': 4 };
     pairs.sort(function (x, y) { return order[kinds.pair.fates[x[2]]] - order[kinds.pair.fates[y[2]]] || (x[5] || 0) - (y[5] || 0); });
     panel.appendChild(el('h4', 'Contour pairs within reach: ' + pairs.length));
     var ul = el('ul', null, { id: 'edge-pairs' });

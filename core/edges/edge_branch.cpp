@@ -103,7 +103,7 @@ EdgeBranchResult RunEdgeBranch(const StereoFrame& frame, const EdgeBranchOptions
                              options.edge_links.record ? &chain_links : nullptr);
   RefineAlongContours(r.contours, options.contours, r.segments);
   timer.Done("contours");
-  r.contour_pairs = FindContourPairs(r.contours, frame.rig, options.relations);
+  r.contour_pairs = FindContourPairs(r.contours, r.segments, frame.rig, options.relations);
   timer.Done("relations");
   if (options.edge_links.record) {
     // Segment positions and 2D orientations, which the links are decided on, are as

@@ -49,6 +49,8 @@ const char* ToString(ContourPairFate f) {
       return "coplanarity angle";
     case ContourPairFate::kColour:
       return "colour";
+    case ContourPairFate::kOffPlaneBetween:
+      return "off-plane between";
   }
   return "?";
 }
@@ -168,13 +170,15 @@ EdgeLinkDecisions RecordEdgeLinkDecisions(const std::vector<LineSegment3D>& segm
             [](const ContourLinkDecision& x, const ContourLinkDecision& y) {
               return x.a != y.a ? x.a < y.a : x.b < y.b;
             });
+  const std::vector<bool> on_table = ContoursOnTable(contours, rig, relation_options);
+  const ContourViews views(contours, segments);
   for (size_t i = 0; i < contours.size(); ++i) {
     for (size_t j = i + 1; j < contours.size(); ++j) {
       ContourPairDecision p;
       p.a = std::min(contours[i].id, contours[j].id);
       p.b = std::max(contours[i].id, contours[j].id);
       p.relation = EvaluatePair(contours[i], contours[j], rig, relation_options);
-      const ContourRelation& r = p.relation;
+      ContourRelation& r = p.relation;
       if (r.degenerate) {
         const bool in_range = r.distance >= relation_options.min_distance &&
                               r.distance <= relation_options.max_distance && r.distance >= 1e-9;
@@ -184,6 +188,9 @@ EdgeLinkDecisions RecordEdgeLinkDecisions(const std::vector<LineSegment3D>& segm
         p.fate = ContourPairFate::kCoplanarity;
       } else if (!r.cocoloured) {
         p.fate = ContourPairFate::kColour;
+      } else if (!(on_table[i] || on_table[j])) {
+        views.TestBetween(i, j, relation_options, r);
+        if (r.seen_through) p.fate = ContourPairFate::kOffPlaneBetween;
       }
       d.contour_pairs.push_back(p);
     }
@@ -227,7 +234,15 @@ nlohmann::json EdgeLinkDecisionsToJson(const EdgeLinkDecisions& d) {
       {"collinear", Threshold("relations.min_joining_angle", ro.min_joining_angle, "deg")},
       {"coplanarity angle",
        Threshold("relations.max_coplanarity_angle", ro.max_coplanarity_angle, "deg")},
-      {"colour", Threshold("relations.max_colour_distance", ro.max_colour_distance, "Delta E")}};
+      {"colour", Threshold("relations.max_colour_distance", ro.max_colour_distance, "Delta E")},
+      {"off-plane between",
+       {{"option", "relations.between_min_points"},
+        {"value", ro.between_min_points},
+        {"unit", "points"},
+        {"off_plane",
+         Threshold("relations.between_max_off_plane", ro.between_max_off_plane * 1000, "mm")},
+        {"noise",
+         Threshold("relations.between_noise_sigmas", ro.between_noise_sigmas, "depth sigmas")}}}};
   nlohmann::json pair_rows = nlohmann::json::array();
   for (const ContourPairDecision& p : d.contour_pairs) {
     const ContourRelation& r = p.relation;
@@ -237,33 +252,38 @@ nlohmann::json EdgeLinkDecisionsToJson(const EdgeLinkDecisions& d) {
     if (!r.degenerate) {
       row += " " + Num(r.coplanarity_angle * kRadToDeg) + " " + Num(r.colour_distance);
     }
+    if (r.between_tested) row += fmt::format(" {} {}", r.points_between, r.off_plane_between);
     pair_rows.push_back(std::move(row));
   }
-  return {
-      {"format", "ecvgrasp-edge-links/1"},
-      {"contour_links",
-       {{"about",
-         "every pair of 3D line segments within max(contours.max_link_distance, "
-         "max_gap_distance) segment lengths, widened in quadrature by contours.noise_sigmas of "
-         "the pair's depth_sigma; indices into hierarchy.json's segments3d; gap 1: beyond the "
-         "link radius, where only a straight link (max_gap_angle) may join"},
-        {"fates", Fates<kContourLinkFates, ContourLinkFate>()},
-        {"thresholds", link_thresholds},
-        {"counts", Counts<kContourLinkFates, ContourLinkFate>(
-                       d.LinkCounts(), static_cast<long>(d.contour_links.size()))},
-        {"columns", {"a", "b", "fate", "gap", "distance", "angle_deg", "turn_deg", "colour"}},
-        {"rows", std::move(link_rows)}}},
-      {"contour_pairs",
-       {{"about",
-         "every pair of contours; ids index hierarchy.json's contours; a pair cut by distance "
-         "has no further columns, one cut as collinear no coplanarity or colour"},
-        {"fates", Fates<kContourPairFates, ContourPairFate>()},
-        {"thresholds", pair_thresholds},
-        {"counts", Counts<kContourPairFates, ContourPairFate>(
-                       d.PairCounts(), static_cast<long>(d.contour_pairs.size()))},
-        {"columns",
-         {"a", "b", "fate", "distance_mm", "joining_angle_deg", "coplanarity_angle_deg", "colour"}},
-        {"rows", std::move(pair_rows)}}}};
+  return {{"format", "ecvgrasp-edge-links/1"},
+          {"contour_links",
+           {{"about",
+             "every pair of 3D line segments within max(contours.max_link_distance, "
+             "max_gap_distance) segment lengths, widened in quadrature by contours.noise_sigmas of "
+             "the pair's depth_sigma; indices into hierarchy.json's segments3d; gap 1: beyond the "
+             "link radius, where only a straight link (max_gap_angle) may join"},
+            {"fates", Fates<kContourLinkFates, ContourLinkFate>()},
+            {"thresholds", link_thresholds},
+            {"counts", Counts<kContourLinkFates, ContourLinkFate>(
+                           d.LinkCounts(), static_cast<long>(d.contour_links.size()))},
+            {"columns", {"a", "b", "fate", "gap", "distance", "angle_deg", "turn_deg", "colour"}},
+            {"rows", std::move(link_rows)}}},
+          {"contour_pairs",
+           {{"about",
+             "every pair of contours; ids index hierarchy.json's contours; a pair cut by distance "
+             "has no further columns, one cut as collinear no coplanarity or colour; only a "
+             "coplanar, co-coloured pair off the table has points_between (points of other "
+             "contours inside the left-image quadrilateral of its ends) and off_plane_between (of "
+             "them, off its common plane by more than relations.between_max_off_plane, widened by "
+             "between_noise_sigmas of their depth noise)"},
+            {"fates", Fates<kContourPairFates, ContourPairFate>()},
+            {"thresholds", pair_thresholds},
+            {"counts", Counts<kContourPairFates, ContourPairFate>(
+                           d.PairCounts(), static_cast<long>(d.contour_pairs.size()))},
+            {"columns",
+             {"a", "b", "fate", "distance_mm", "joining_angle_deg", "coplanarity_angle_deg",
+              "colour", "points_between", "off_plane_between"}},
+            {"rows", std::move(pair_rows)}}}};
 }
 
 }  // namespace ecvgrasp

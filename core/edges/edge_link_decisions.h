@@ -47,16 +47,19 @@ enum class ContourLinkFate : std::uint8_t {
 constexpr int kContourLinkFates = 8;
 const char* ToString(ContourLinkFate f);
 
-// A contour pair's fate, in the order EvaluatePair tests: centres too close or too far,
-// (nearly) collinear, not coplanar, not co-coloured; kept: a contour pair.
+// A contour pair's fate, in the order FindContourPairs tests: centres too close or too far,
+// (nearly) collinear, not coplanar, not co-coloured (EvaluatePair), then, off the table, seen
+// through (ContourViews::TestBetween: points of other contours between them off their common
+// plane); kept: a contour pair.
 enum class ContourPairFate : std::uint8_t {
   kKept = 0,
   kDistance,
   kCollinear,
   kCoplanarity,
   kColour,
+  kOffPlaneBetween,
 };
-constexpr int kContourPairFates = 5;
+constexpr int kContourPairFates = 6;
 const char* ToString(ContourPairFate f);
 
 struct ContourLinkDecision {
@@ -94,7 +97,8 @@ EdgeLinkDecisions RecordEdgeLinkDecisions(const std::vector<LineSegment3D>& segm
 // {...}}, each with "fates" (names by code), "thresholds" {fate: {option, value, unit}},
 // "counts" per fate plus "considered", "columns" and "rows" (one space-separated string per
 // decision, values rounded to 0.01; a contour pair cut by distance or collinearity has only the
-// columns measured before its cut).
+// columns measured before its cut, and only a pair tested for what lies between it (not on the
+// table, coplanar and co-coloured) has points_between and off_plane_between).
 nlohmann::json EdgeLinkDecisionsToJson(const EdgeLinkDecisions& d);
 
 }  // namespace ecvgrasp

@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include "core/common/errors.h"
 #include "core/common/units.h"
@@ -12,6 +14,8 @@
 
 namespace ecvgrasp {
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The side colour of `c` that faces `towards` in the left image (see Contour's side convention).
 Eigen::Vector3f FacingColour(const Contour& c, const Eigen::Vector3d& towards,
@@ -56,6 +60,11 @@ void RelationOptions::Check() const {
   if (!(max_distance > min_distance)) fail("max_distance", "must be > min_distance");
   if (!(table_distance >= 0)) fail("table_distance", "must be >= 0 m");
   if (!(table_fraction > 0 && table_fraction <= 1)) fail("table_fraction", "must be in (0, 1]");
+  if (!(between_max_off_plane > 0)) fail("between_max_off_plane", "must be > 0 m");
+  if (!(between_noise_sigmas >= 0 && between_noise_sigmas <= 10)) {
+    fail("between_noise_sigmas", "must be in [0, 10] depth sigmas");
+  }
+  if (!(between_min_points >= 0)) fail("between_min_points", "must be >= 0");
 }
 
 ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig& rig,
@@ -86,32 +95,117 @@ ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig
   return r;
 }
 
-std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
-                                          const StereoRig& rig, const RelationOptions& options) {
-  options.Check();
+std::vector<bool> ContoursOnTable(const std::vector<Contour>& contours, const StereoRig& rig,
+                                  const RelationOptions& options) {
   std::vector<bool> on_table(contours.size(), false);
-  if (rig.table_plane_in_cam) {
-    const Eigen::Vector4d& plane = *rig.table_plane_in_cam;
-    for (size_t i = 0; i < contours.size(); ++i) {
-      const auto near = std::count_if(
-          contours[i].points.begin(), contours[i].points.end(), [&](const Eigen::Vector3d& p) {
-            return plane.head<3>().dot(p) + plane.w() <= options.table_distance;
-          });
-      on_table[i] = near >= options.table_fraction * static_cast<double>(contours[i].points.size());
+  if (!rig.table_plane_in_cam) return on_table;
+  const Eigen::Vector4d& plane = *rig.table_plane_in_cam;
+  for (size_t i = 0; i < contours.size(); ++i) {
+    const auto near = std::count_if(
+        contours[i].points.begin(), contours[i].points.end(), [&](const Eigen::Vector3d& p) {
+          return plane.head<3>().dot(p) + plane.w() <= options.table_distance;
+        });
+    on_table[i] = near >= options.table_fraction * static_cast<double>(contours[i].points.size());
+  }
+  return on_table;
+}
+
+ContourViews::ContourViews(const std::vector<Contour>& contours,
+                           const std::vector<LineSegment3D>& segments)
+    : contours_(contours), image_(contours.size()), sigma_(contours.size()), box_(contours.size()) {
+  for (size_t k = 0; k < contours.size(); ++k) {
+    const Contour& c = contours[k];
+    Eigen::Vector4d b(kInf, kInf, -kInf, -kInf);
+    for (size_t m = 0; m < c.points.size(); ++m) {
+      const Eigen::Vector3d& p = c.points[m];
+      const Eigen::Vector2d q = p.head<2>() / std::max(1e-9, p.z());
+      image_[k].push_back(q);
+      b = Eigen::Vector4d(std::min(b[0], q.x()), std::min(b[1], q.y()), std::max(b[2], q.x()),
+                          std::max(b[3], q.y()));
+      const bool known = !segments.empty() && m < c.segments.size() && c.segments[m] >= 0 &&
+                         c.segments[m] < static_cast<int>(segments.size());
+      sigma_[k].push_back(known ? segments[c.segments[m]].depth_sigma : 0.0);
+    }
+    box_[k] = b;
+  }
+}
+
+void ContourViews::TestBetween(size_t i, size_t j, const RelationOptions& options,
+                               ContourRelation& r) const {
+  r.between_tested = true;
+  r.points_between = r.off_plane_between = 0;
+  r.seen_through = false;
+  if (options.between_min_points <= 0 || image_[i].empty() || image_[j].empty()) return;
+  const Contour& a = contours_[i];
+  const Contour& b = contours_[j];
+  // The quadrilateral a.front, a.back, b's end near a.back, b's end near a.front.
+  const bool same = a.direction.dot(b.direction) >= 0;
+  const std::array<Eigen::Vector2d, 4> quad = {image_[i].front(), image_[i].back(),
+                                               same ? image_[j].back() : image_[j].front(),
+                                               same ? image_[j].front() : image_[j].back()};
+  Eigen::Vector4d qb(kInf, kInf, -kInf, -kInf);
+  for (const Eigen::Vector2d& q : quad) {
+    qb = Eigen::Vector4d(std::min(qb[0], q.x()), std::min(qb[1], q.y()), std::max(qb[2], q.x()),
+                         std::max(qb[3], q.y()));
+  }
+  // Even-odd crossing test: also right for a concave quadrilateral, and a crossed one (the
+  // contours' image lines cross) counts its two triangles.
+  auto inside = [&](const Eigen::Vector2d& q) {
+    bool in = false;
+    for (int e = 0, f = 3; e < 4; f = e++) {
+      const Eigen::Vector2d& u = quad[e];
+      const Eigen::Vector2d& v = quad[f];
+      if ((u.y() > q.y()) != (v.y() > q.y()) &&
+          q.x() < (v.x() - u.x()) * (q.y() - u.y()) / (v.y() - u.y()) + u.x()) {
+        in = !in;
+      }
+    }
+    return in;
+  };
+  const Eigen::Vector3d mid = 0.5 * (a.centre + b.centre);
+  const double d2 = options.between_max_off_plane * options.between_max_off_plane;
+  for (size_t k = 0; k < contours_.size(); ++k) {
+    if (k == i || k == j) continue;
+    const Eigen::Vector4d& bk = box_[k];
+    if (bk[0] > qb[2] || bk[2] < qb[0] || bk[1] > qb[3] || bk[3] < qb[1]) continue;
+    const Contour& c = contours_[k];
+    for (size_t m = 0; m < image_[k].size(); ++m) {
+      if (!inside(image_[k][m])) continue;
+      ++r.points_between;
+      const Eigen::Vector3d& p = c.points[m];
+      // A depth error moves the point along its viewing ray, p / z per metre of depth.
+      const double along_normal =
+          options.between_noise_sigmas * sigma_[k][m] * std::abs(r.normal.dot(p)) / p.z();
+      const double off = r.normal.dot(p - mid);
+      if (off * off > d2 + along_normal * along_normal) ++r.off_plane_between;
     }
   }
+  r.seen_through = r.off_plane_between >= options.between_min_points;
+}
+
+std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
+                                          const std::vector<LineSegment3D>& segments,
+                                          const StereoRig& rig, const RelationOptions& options) {
+  options.Check();
+  const std::vector<bool> on_table = ContoursOnTable(contours, rig, options);
+  const ContourViews views(contours, segments);
   std::vector<ContourPair> out;
   for (size_t i = 0; i < contours.size(); ++i) {
     for (size_t j = i + 1; j < contours.size(); ++j) {
-      const ContourRelation r = EvaluatePair(contours[i], contours[j], rig, options);
+      ContourRelation r = EvaluatePair(contours[i], contours[j], rig, options);
       if (r.degenerate || !r.coplanar || !r.cocoloured) continue;
+      const bool table = on_table[i] || on_table[j];
+      if (!table) {
+        views.TestBetween(i, j, options, r);
+        if (r.seen_through) continue;
+      }
       ContourPair p;
       p.a = std::min(contours[i].id, contours[j].id);
       p.b = std::max(contours[i].id, contours[j].id);
       p.coplanarity_angle = r.coplanarity_angle;
       p.colour_distance = r.colour_distance;
       p.normal = r.normal;
-      p.on_table = on_table[i] || on_table[j];
+      p.on_table = table;
       out.push_back(p);
     }
   }
@@ -119,6 +213,11 @@ std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
     return x.a.value != y.a.value ? x.a.value < y.a.value : x.b.value < y.b.value;
   });
   return out;
+}
+
+std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
+                                          const StereoRig& rig, const RelationOptions& options) {
+  return FindContourPairs(contours, {}, rig, options);
 }
 
 }  // namespace ecvgrasp

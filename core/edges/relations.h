@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/edges/contours.h"
+#include "core/edges/matching.h"
 #include "core/geometry/camera.h"
 
 namespace ecvgrasp {
@@ -39,6 +40,17 @@ struct RelationOptions {
   // Below 1 a table contour with one mismatched segment above the plane (a depth outlier) is
   // still the table's; 0.8 goes with contour bridges (ContourOptions::bridge_max_distance).
   double table_fraction = 1.0;
+  // What the left camera sees between two contours that are not on the table: a surface
+  // spanning them would hide everything behind it and carry what lies on it. When
+  // between_min_points or more points of other contours inside the image quadrilateral of the
+  // two contours' ends lie farther than between_max_off_plane off the pair's common plane
+  // (widened in quadrature by between_noise_sigmas of each point's depth noise along the
+  // plane's normal), there is no surface there and the pair is dropped. Two parallel print
+  // lines on different faces of a box are coplanar by the angle test, but their common plane
+  // cuts through the box and an e2EGA1 between them puts a finger into it.
+  double between_max_off_plane = 0.01;  // m
+  double between_noise_sigmas = 3.0;    // depth sigmas (LineSegment3D::depth_sigma)
+  int between_min_points = 3;           // points; 0 = no test
 
   template <class V>
   void Visit(V&& v) {
@@ -53,6 +65,14 @@ struct RelationOptions {
       "m: contours within it of the table plane are on it; in [0, inf)");
     v("table_fraction", table_fraction,
       "fraction: of a contour's points within table_distance for it to be on it; in (0, 1]");
+    v("between_max_off_plane", between_max_off_plane,
+      "m: points of other contours seen between a pair farther than this off its plane show "
+      "there is no surface between; in (0, inf)");
+    v("between_noise_sigmas", between_noise_sigmas,
+      "depth sigmas: between_max_off_plane widened by each point's depth noise; in [0, 10]");
+    v("between_min_points", between_min_points,
+      "points: this many off-plane points seen between a pair drop it (0 = no test); in [0, "
+      "inf)");
   }
   void Check() const;  // throws InputError("--set", "relations.<field>", ...)
 };
@@ -67,14 +87,51 @@ struct ContourRelation {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double distance = 0;       // m between the centres (always set)
   double joining_angle = 0;  // rad, the smaller direction-to-joining-vector angle (in range)
+  // Set by ContourViews::TestBetween (FindContourPairs tests coplanar, co-coloured pairs that
+  // are not on the table): points of other contours inside the image quadrilateral of the two
+  // contours' ends, and those of them off the common plane (RelationOptions::between_*).
+  bool between_tested = false;
+  int points_between = 0;
+  int off_plane_between = 0;
+  bool seen_through = false;  // off_plane_between >= between_min_points (> 0): no surface between
 };
 
 // `rig` gives the left image in which the contours' side colours were sampled.
 ContourRelation EvaluatePair(const Contour& a, const Contour& b, const StereoRig& rig,
                              const RelationOptions& options);
 
-// Every coplanar, co-coloured pair, a < b, in id order; on_table set from
-// rig.table_plane_in_cam when the rig has one.
+// Whether each contour lies on the table plane (rig.table_plane_in_cam; table_distance and
+// table_fraction); all false when the rig has none.
+std::vector<bool> ContoursOnTable(const std::vector<Contour>& contours, const StereoRig& rig,
+                                  const RelationOptions& options);
+
+// The contours as the left camera sees them, for the test of what lies between two of them.
+// `segments` are the contours' segments (Contour::segments index them) and give each point's
+// depth noise (LineSegment3D::depth_sigma); empty: no depth noise. Holds a reference to
+// `contours`, which must outlive it.
+class ContourViews {
+ public:
+  ContourViews(const std::vector<Contour>& contours, const std::vector<LineSegment3D>& segments);
+  // Counts the points of contours other than i and j (positions in `contours`) inside the
+  // left-image quadrilateral of the two contours' ends, and those of them off the plane through
+  // the two centres with normal r.normal by more than hypot(between_max_off_plane,
+  // between_noise_sigmas * the point's depth noise along the normal); sets r's between_*
+  // fields and seen_through.
+  void TestBetween(size_t i, size_t j, const RelationOptions& options, ContourRelation& r) const;
+
+ private:
+  const std::vector<Contour>& contours_;
+  std::vector<std::vector<Eigen::Vector2d>> image_;  // normalised (x/z, y/z) per point
+  std::vector<std::vector<double>> sigma_;           // m, depth noise per point
+  std::vector<Eigen::Vector4d> box_;                 // min x, min y, max x, max y of image_
+};
+
+// Every coplanar, co-coloured pair, a < b, in id order, but those that are not on the table and
+// are seen through (ContourViews::TestBetween); on_table set from rig.table_plane_in_cam when
+// the rig has one. Without `segments` the points have no depth noise.
+std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
+                                          const std::vector<LineSegment3D>& segments,
+                                          const StereoRig& rig, const RelationOptions& options);
 std::vector<ContourPair> FindContourPairs(const std::vector<Contour>& contours,
                                           const StereoRig& rig, const RelationOptions& options);
 

@@ -173,6 +173,11 @@ if (fs.existsSync(edgeFile)) {
     for (const [k, v] of Object.entries(c)) if (k !== 'considered') sum += v;
     if (sum !== c.considered) problems.push(`edge_links.json ${kindFile[kind]}: counts add up to ${sum}, considered ${c.considered}`);
   }
+  // Every fate drawn has its own colour (a fate added in the C++ but not in inspector.js is drawn
+  // black, like 'coincident').
+  const uncoloured = await page.$$eval('#edge-legend span.swatch[data-coloured=no]',
+                                       (l) => l.map((s) => s.parentNode.textContent));
+  for (const u of uncoloured) problems.push(`contour layer fate without a colour: ${u}`);
   const eboxes = await page.$$('#edge-legend input[type=checkbox]');
   edgeToggles = eboxes.length;
   if (shownEdge && eboxes.length === 0) problems.push('no contour link fate toggles');

@@ -2,7 +2,8 @@
 // Contours and contour relations on synthetic 3D line segments with exactly known geometry and
 // colours: which segments chain into which contour, in what order, with what direction, length,
 // polyline and side colours; and the coplanarity angle, colour distance, normal, degeneracy and
-// table flag of contour pairs against their analytic values.
+// table flag of contour pairs against their analytic values, and what the camera sees between
+// two contours (ContourViews::TestBetween).
 #include "core/edges/contours.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "core/common/units.h"
+#include "core/edges/edge_link_decisions.h"
 #include "core/edges/relations.h"
 #include "core/geometry/colour.h"
 
@@ -337,6 +339,131 @@ TEST(FindContourPairs, APairWithAContourOnTheTableIsFlaggedAndOneAboveItIsNot) {
   pairs = FindContourPairs(c, rig, RelationOptions{});
   ASSERT_EQ(pairs.size(), 1u);
   EXPECT_FALSE(pairs[0].on_table);
+}
+
+// Two parallel contours in the plane z = 0.6 (OppositeEdges, y = -0.04 and 0.04, x in [-0.03,
+// 0.027]) and a third contour between them in the image, 10 segments along x at y = 0 from x =
+// -0.02, at depth `z_between` (0.6: on their plane). Contours 0 and 1 are the pair, 2 the middle.
+struct PairWithMiddle {
+  std::vector<LineSegment3D> segments;
+  std::vector<Contour> contours;
+};
+PairWithMiddle OppositeEdgesWithMiddle(double z_between, double middle_y = 0.0,
+                                       double depth_sigma = 0.0) {
+  const double step = 0.003;
+  PairWithMiddle out;
+  Append(out.segments,
+         Line({-0.03, -0.04, 0.6}, Eigen::Vector3d::UnitX(), 20, step, kGrey, kYellow));
+  Append(out.segments,
+         Line({-0.03, 0.04, 0.6}, Eigen::Vector3d::UnitX(), 20, step, kYellow, kGrey));
+  // On the viewing rays of the points (x, middle_y, 0.6), so that it covers the same image area
+  // at any depth.
+  const double s = z_between / 0.6;
+  Append(out.segments, Line(Eigen::Vector3d(-0.02, middle_y, 0.6) * s, Eigen::Vector3d::UnitX(), 10,
+                            step * s, kBlue, kGrey));
+  for (LineSegment3D& seg : out.segments) seg.depth_sigma = depth_sigma;
+  out.contours = BuildContours(out.segments, ContourOptions{});
+  SortByFirstSegment(out.contours);
+  return out;
+}
+
+bool HasPair(const std::vector<ContourPair>& pairs, int a, int b) {
+  return std::any_of(pairs.begin(), pairs.end(),
+                     [&](const ContourPair& p) { return p.a.value == a && p.b.value == b; });
+}
+
+TEST(FindContourPairs, APairWithOffPlaneContourPointsSeenBetweenItIsDroppedAndOneWithOnPlaneKept) {
+  const RelationOptions options;  // between: 1 cm off the plane, 3 points
+  struct Case {
+    double z;
+    double y;
+    bool kept;
+    const char* what;
+  };
+  for (const Case& c :
+       {Case{0.6, 0.0, true, "on the plane"}, Case{0.605, 0.0, true, "5 mm behind, within 1 cm"},
+        Case{0.55, 0.0, false, "5 cm in front"},
+        Case{0.65, 0.0, false, "5 cm behind, seen through the plane"},
+        Case{0.55, 0.1, true, "5 cm in front but beside the pair in the image"}}) {
+    const PairWithMiddle m = OppositeEdgesWithMiddle(c.z, c.y);
+    ASSERT_EQ(m.contours.size(), 3u) << c.what;
+    ASSERT_EQ(m.contours[2].points.size(), 10u) << c.what;
+    const std::vector<ContourPair> pairs = FindContourPairs(m.contours, m.segments, Rig(), options);
+    EXPECT_EQ(HasPair(pairs, m.contours[0].id.value, m.contours[1].id.value), c.kept) << c.what;
+    ContourRelation r = EvaluatePair(m.contours[0], m.contours[1], Rig(), options);
+    ASSERT_TRUE(r.coplanar && r.cocoloured) << c.what;
+    ContourViews(m.contours, m.segments).TestBetween(0, 1, options, r);
+    EXPECT_TRUE(r.between_tested);
+    EXPECT_EQ(r.points_between, c.y == 0.0 ? 10 : 0) << c.what;
+    EXPECT_EQ(r.off_plane_between, c.kept ? 0 : 10) << c.what;
+    EXPECT_EQ(r.seen_through, !c.kept) << c.what;
+  }
+}
+
+TEST(FindContourPairs, OffPlaneDistanceAllowsForThePointsDepthNoiseAndTheTestCanBeOff) {
+  // 2 cm in front of the plane; each point's depth noise 1 cm along the viewing ray, which is
+  // nearly the plane's normal: allowed hypot(1 cm, 3 x 1 cm) = 3.2 cm.
+  const PairWithMiddle m = OppositeEdgesWithMiddle(0.58, 0.0, 0.01);
+  ASSERT_EQ(m.contours.size(), 3u);
+  const int a = m.contours[0].id.value, b = m.contours[1].id.value;
+  RelationOptions options;
+  EXPECT_TRUE(HasPair(FindContourPairs(m.contours, m.segments, Rig(), options), a, b));
+  options.between_noise_sigmas = 0;
+  EXPECT_FALSE(HasPair(FindContourPairs(m.contours, m.segments, Rig(), options), a, b));
+  // Without segments the points have no depth noise either.
+  EXPECT_FALSE(HasPair(FindContourPairs(m.contours, Rig(), RelationOptions{}), a, b));
+  options.between_min_points = 11;  // 10 points off the plane
+  EXPECT_TRUE(HasPair(FindContourPairs(m.contours, m.segments, Rig(), options), a, b));
+  options.between_min_points = 0;
+  EXPECT_TRUE(HasPair(FindContourPairs(m.contours, m.segments, Rig(), options), a, b));
+}
+
+TEST(FindContourPairs, APairOnTheTableIsNotTestedForWhatLiesBetween) {
+  const PairWithMiddle m = OppositeEdgesWithMiddle(0.55);
+  StereoRig rig = Rig();
+  rig.table_plane_in_cam = Eigen::Vector4d(0, 0, -1, 0.6);  // through the pair
+  const std::vector<ContourPair> pairs =
+      FindContourPairs(m.contours, m.segments, rig, RelationOptions{});
+  ASSERT_TRUE(HasPair(pairs, m.contours[0].id.value, m.contours[1].id.value));
+  for (const ContourPair& p : pairs) {
+    if (p.a == m.contours[0].id && p.b == m.contours[1].id) {
+      EXPECT_TRUE(p.on_table);
+    }
+  }
+}
+
+TEST(RecordEdgeLinkDecisions, APairSeenThroughIsRecordedAsOffPlaneBetweenAndCountsAddUp) {
+  for (double z : {0.55, 0.6}) {
+    const PairWithMiddle m = OppositeEdgesWithMiddle(z);
+    ASSERT_EQ(m.contours.size(), 3u);
+    const RelationOptions ro;
+    const std::vector<ContourPair> pairs = FindContourPairs(m.contours, m.segments, Rig(), ro);
+    const EdgeLinkDecisions d =
+        RecordEdgeLinkDecisions(m.segments, m.contours, {}, Rig(), ContourOptions{}, ro);
+    ASSERT_EQ(d.contour_pairs.size(), 3u);
+    long kept = 0;
+    for (const ContourPairDecision& p : d.contour_pairs) {
+      const bool in_pairs = std::any_of(pairs.begin(), pairs.end(), [&](const ContourPair& q) {
+        return q.a == p.a && q.b == p.b;
+      });
+      EXPECT_EQ(p.fate == ContourPairFate::kKept, in_pairs) << p.a.value << " " << p.b.value;
+      kept += p.fate == ContourPairFate::kKept;
+      if (p.a == m.contours[0].id && p.b == m.contours[1].id) {
+        EXPECT_EQ(p.fate, z == 0.6 ? ContourPairFate::kKept : ContourPairFate::kOffPlaneBetween);
+        EXPECT_EQ(p.relation.off_plane_between, z == 0.6 ? 0 : 10);
+      }
+    }
+    const auto counts = d.PairCounts();
+    long sum = 0;
+    for (long n : counts) sum += n;
+    EXPECT_EQ(sum, 3);
+    EXPECT_EQ(kept, static_cast<long>(pairs.size()));
+    EXPECT_EQ(counts[static_cast<int>(ContourPairFate::kOffPlaneBetween)], z == 0.6 ? 0 : 1);
+    const nlohmann::json j = EdgeLinkDecisionsToJson(d);
+    const nlohmann::json& c = j["contour_pairs"]["counts"];
+    EXPECT_EQ(c["considered"].get<long>(), 3);
+    EXPECT_EQ(c.value("off-plane between", 0L), z == 0.6 ? 0 : 1) << c.dump();
+  }
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 // edge_links.json): the counts per fate add up to the links considered, which are every segment
 // pair within reach and every pair of contours; the kept links are the contours' consecutive
 // segments and the kept contour pairs are the hierarchy's; every cut exceeds the threshold of
-// its test and every link that passed meets all of them.
+// its test and every link that passed meets all of them (a contour pair seen through, with
+// enough off-plane contour points between its contours, is not the hierarchy's).
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -169,7 +170,9 @@ TEST_F(EdgeLinks, ContourPairCountsAddUpToEveryPairOfContoursAndKeptOnesAreTheHi
   const double max_coplanarity = t["coplanarity angle"]["value"].get<double>();
   const double max_colour = t["colour"]["value"].get<double>();
   const RelationOptions& ro = run_->options.relations;
-  long kept = 0;
+  const double min_between = t["off-plane between"]["value"].get<double>();
+  EXPECT_EQ(min_between, ro.between_min_points);
+  long kept = 0, seen_through = 0;
   for (const auto& r : rows) {
     const std::string fate = p["fates"][static_cast<int>(r[2])];
     const std::pair<int, int> key{static_cast<int>(r[0]), static_cast<int>(r[1])};
@@ -198,9 +201,28 @@ TEST_F(EdgeLinks, ContourPairCountsAddUpToEveryPairOfContoursAndKeptOnesAreTheHi
     } else if (fate == "colour") {
       EXPECT_LE(r[5], max_coplanarity + 0.01);
       EXPECT_GT(r[6], max_colour - 0.01);
+    } else if (fate == "off-plane between") {
+      // Coplanar and co-coloured, but enough points of other contours seen between the two lie
+      // off their common plane.
+      ++seen_through;
+      ASSERT_EQ(r.size(), 9u);
+      EXPECT_LE(r[5], max_coplanarity + 0.01);
+      EXPECT_LE(r[6], max_colour + 0.01);
+      EXPECT_LE(r[8], r[7]);
+      EXPECT_GE(r[8], min_between);
+    }
+    if (fate == "kept" && r.size() > 7) {
+      // Tested for what lies between it (not on the table): too few points off its plane.
+      ASSERT_EQ(r.size(), 9u);
+      EXPECT_LT(r[8], min_between);
+      EXPECT_FALSE(pairs[key]["on_table"].get<bool>());
+    }
+    if (fate == "kept" && r.size() == 7u) {
+      EXPECT_TRUE(pairs[key]["on_table"].get<bool>());
     }
   }
   EXPECT_EQ(kept, static_cast<long>(h["contour_pairs"].size()));
+  EXPECT_EQ(seen_through, p["counts"].value("off-plane between", 0L));
   std::printf("contour pairs considered: %zu, counts %s\n", rows.size(),
               p["counts"].dump().c_str());
   std::printf("edge_links.json: %zu bytes\n", run_->links.dump().size());
