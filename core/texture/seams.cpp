@@ -236,54 +236,82 @@ std::vector<Seam> FindSeams(const std::vector<Contour>& contours,
     double rms = 0;
     const Line2 line = FitLine(pts, &rms);
     if (rms > options.max_line_residual_spacings * pitch) continue;
-    double s0 = 1e18, s1 = -1e18;
-    for (const auto& p : pts) {
-      s0 = std::min(s0, line.along(p));
-      s1 = std::max(s1, line.along(p));
-    }
-    const std::vector<Banded> band =
-        Band(line, texlets, options.gap_spacings * pitch, options.band_spacings * pitch);
-    // Each side's plane from the texlets 3D-linked to the band beside the contour, on that side
-    // and within face_spacings of the line: the faces' planes, not a strip's, whose tilt
-    // across a narrow strip would be poorly fixed.
-    std::vector<Eigen::Vector3d> side_points[2];
-    for (int side = 0; side < 2; ++side) {
-      side_points[side] =
-          SideTexlets(line, band, texlets, side, s0, s1, options.gap_spacings * pitch,
-                      options.face_spacings * pitch, std::cos(options.face_angle_deg * kDegToRad));
-    }
-    SidePlane planes[2] = {RobustPlane(side_points[0], options.min_side_texlets),
-                           RobustPlane(side_points[1], options.min_side_texlets)};
-    if (!planes[0].valid || !planes[1].valid) continue;
-    if (planes[0].normal.dot(planes[1].normal) < cos_parallel) continue;
-    // The step where the two faces meet: the planes' distance at the contour's points.
-    double sum = 0;
-    for (const Eigen::Vector3d& p : c.points) sum += planes[0].Distance(p) - planes[1].Distance(p);
-    const double step = std::abs(sum / static_cast<double>(c.points.size()));
-    const double spacing = GridSpacingAt(grid, rig, c.centre.z());
-    if (step < options.min_step_spacings * spacing || step > options.max_step_spacings * spacing) {
-      continue;
-    }
-    // The step stands out of both sides' scatter (a poor fit of a narrow strip does not).
-    if (step < options.min_step_to_rms * std::max(planes[0].rms, planes[1].rms)) continue;
-    // Extend each end while the window beyond it still shows the two faces.
-    const double w = options.window_spacings * pitch, stride = 0.5 * pitch;
-    for (const double sign : {1.0, -1.0}) {
-      double& end = sign > 0 ? s1 : s0;
-      while (WindowShowsStep(line, band, texlets, planes, end + sign * stride, w, step,
-                             options.min_window_texlets, rig)) {
-        end += sign * stride;
+    // Runs of measured segments (contour bridges, left_index -1, only say that the outline goes
+    // on; beyond a touching box's corner it goes on along another face): the seam is tested on
+    // each run of two or more, longest first, and extended from there as before.
+    std::vector<std::pair<size_t, size_t>> runs;
+    for (size_t k = 0; k < c.segments.size();) {
+      if (segments[c.segments[k]].left_index < 0) {
+        ++k;
+        continue;
       }
+      size_t e = k;
+      while (e < c.segments.size() && segments[c.segments[e]].left_index >= 0) ++e;
+      if (e - k >= 2) runs.emplace_back(k, e);
+      k = e;
     }
-    Seam seam;
-    seam.contour = c.id;
-    seam.a = line.centre + (s0 - 0.5 * pitch) * line.dir;
-    seam.b = line.centre + (s1 + 0.5 * pitch) * line.dir;
-    seam.step = step;
-    seam.side_delta_e = delta_e;
-    seam.side_texlets[0] = planes[0].texlets;
-    seam.side_texlets[1] = planes[1].texlets;
-    seams.push_back(seam);
+    // No measured segment at all (segments made without primitives): the whole contour.
+    if (runs.empty()) runs.emplace_back(0, c.segments.size());
+    std::stable_sort(runs.begin(), runs.end(), [](const auto& x, const auto& y) {
+      return x.second - x.first > y.second - y.first;
+    });
+    auto try_run = [&](size_t first, size_t last) {
+      double s0 = 1e18, s1 = -1e18;
+      for (size_t k = first; k < last; ++k) {
+        s0 = std::min(s0, line.along(pts[k]));
+        s1 = std::max(s1, line.along(pts[k]));
+      }
+      const std::vector<Banded> band =
+          Band(line, texlets, options.gap_spacings * pitch, options.band_spacings * pitch);
+      // Each side's plane from the texlets 3D-linked to the band beside the contour, on that side
+      // and within face_spacings of the line: the faces' planes, not a strip's, whose tilt
+      // across a narrow strip would be poorly fixed.
+      std::vector<Eigen::Vector3d> side_points[2];
+      for (int side = 0; side < 2; ++side) {
+        side_points[side] = SideTexlets(line, band, texlets, side, s0, s1,
+                                        options.gap_spacings * pitch, options.face_spacings * pitch,
+                                        std::cos(options.face_angle_deg * kDegToRad));
+      }
+      SidePlane planes[2] = {RobustPlane(side_points[0], options.min_side_texlets),
+                             RobustPlane(side_points[1], options.min_side_texlets)};
+      if (!planes[0].valid || !planes[1].valid) return false;
+      if (planes[0].normal.dot(planes[1].normal) < cos_parallel) return false;
+      // The step where the two faces meet: the planes' distance at the contour's points.
+      double sum = 0;
+      for (size_t k = first; k < last; ++k) {
+        sum += planes[0].Distance(c.points[k]) - planes[1].Distance(c.points[k]);
+      }
+      const double step = std::abs(sum / static_cast<double>(last - first));
+      const double spacing = GridSpacingAt(grid, rig, c.centre.z());
+      if (step < options.min_step_spacings * spacing ||
+          step > options.max_step_spacings * spacing) {
+        return false;
+      }
+      // The step stands out of both sides' scatter (a poor fit of a narrow strip does not).
+      if (step < options.min_step_to_rms * std::max(planes[0].rms, planes[1].rms)) return false;
+      // Extend each end while the window beyond it still shows the two faces.
+      const double w = options.window_spacings * pitch, stride = 0.5 * pitch;
+      for (const double sign : {1.0, -1.0}) {
+        double& end = sign > 0 ? s1 : s0;
+        while (WindowShowsStep(line, band, texlets, planes, end + sign * stride, w, step,
+                               options.min_window_texlets, rig)) {
+          end += sign * stride;
+        }
+      }
+      Seam seam;
+      seam.contour = c.id;
+      seam.a = line.centre + (s0 - 0.5 * pitch) * line.dir;
+      seam.b = line.centre + (s1 + 0.5 * pitch) * line.dir;
+      seam.step = step;
+      seam.side_delta_e = delta_e;
+      seam.side_texlets[0] = planes[0].texlets;
+      seam.side_texlets[1] = planes[1].texlets;
+      seams.push_back(seam);
+      return true;
+    };
+    for (const auto& [first, last] : runs) {
+      if (try_run(first, last)) break;
+    }
   }
   return seams;
 }
