@@ -39,7 +39,7 @@ struct RelationOptions {
   // of a contour's points within table_distance for it to be on the table (1: every point).
   // Below 1 a table contour with one mismatched segment above the plane (a depth outlier) is
   // still the table's; 0.8 goes with contour bridges (ContourOptions::bridge_max_distance).
-  double table_fraction = 1.0;
+  double table_fraction = 0.8;
   // What the left camera sees between two contours that are not on the table: a surface
   // spanning them would hide everything behind it and carry what lies on it. When
   // between_min_points or more points of other contours inside the image quadrilateral of the

@@ -6,16 +6,11 @@ ecvgrasp_test(edges_test
           rectify_test.cpp edge_demo_test.cpp edge_test_scene.cpp edge_gt.cpp
   DEPS ecv_edges ecv_overlay_edges ecv_render_embree ecv_scene
   KNOWN_FAILURES
-    # Top edges covered by one contour: 81 / 70 / 25 / 72% (70% needed; 80 / 62 / 28 / 62% before
-    # primitives were placed on their fitted line).
+    # Top edges covered by one contour: 81 / 94 / 62 / 78% (70% needed; edge 2: one end's
+    # disparity 1.6 px off wins the bridge's line fit); 81 / 70 / 25 / 72% without contour bridges.
     DemoStanding.TopEdgesOfTheBoxAreCoveredByContours
     # Top edges 0 and 2: facing colours Delta E 24.6 (20 allowed), coplanarity 2.2 deg.
     DemoStanding.OppositeTopEdgesAreCoplanarAndCocoloured
-    # Top edges covered by one contour: 86 / 38 / 62 / 21% (78 / 22 / 39 / 10% before).
-    DemoLying.TopEdgesOfTheBoxAreCoveredByContours
-    # With contour bridges across print (bridge_max_distance 16, table_fraction 0.8): 81 / 94 / 62
-    # / 78% (edge 2: one end's disparity 1.6 px off wins the line fit). DemoLyingBridged passes.
-    DemoStandingBridged.TopEdgesOfTheBoxAreCoveredByContours
     # Top edges 1 and 3: coplanarity 13.5 deg (edges 0 and 2: 0.1 deg, Delta E 0.4, a seed).
     DemoLying.OppositeTopEdgesAreCoplanarAndCocoloured
     # The can's top rim: the best contour covers 25% of its 104 visible samples.
@@ -26,8 +21,6 @@ ecvgrasp_test(edges_test
     DemoDoubleApart.TeaBoxOppositeTopEdgesAreCoplanarAndCocoloured
     # 192 contours: 8 on the saltbox, 15 on the tea box. Saltbox top edges: 70 / 14 / 0 / 54%.
     DemoDoubleTouching.SaltboxTopEdgesAreCoveredByItsOwnContours
-    # Tea box top edges (3 visible): 63 / 11 / 72%.
-    DemoDoubleTouching.TeaBoxTopEdgesAreCoveredByItsOwnContours
     # Saltbox: top edge 2 has no contour, edges 1 and 3 49 deg apart; tea box edges 0 and 2:
     # Delta E 66.3.
     DemoDoubleTouching.SaltboxOppositeTopEdgesAreCoplanarAndCocoloured

@@ -268,28 +268,6 @@ TEST_F(DemoStanding, BoxAndTableContoursAreNotPairedAsGraspSeeds) {
 }
 TEST_F(DemoStanding, PairsOfTheBoxsContoursAreSeedsNotOnTable) { ExpectObjectPairsAreSeeds(*run_); }
 
-// Issue 11 item 3, bridges across print (core/edges/contour_bridges.h, off by default): with
-// them the saltbox's four top edges, which print breaks, are each to be covered along 70% by
-// one contour of the box (lying: met; standing: a known failure at 62% on edge 2), no box
-// contour pairs with a table contour as a seed, and the bridges lie on the true surfaces.
-EdgeBranchOptions Bridged() {
-  EdgeBranchOptions o;
-  o.contours.bridge_max_distance = 16;
-  o.relations.table_fraction = 0.8;
-  return o;
-}
-#define ECVGRASP_BRIDGED_FIXTURE(Fixture, file)                       \
-  class Fixture : public ::testing::Test {                            \
-   protected:                                                         \
-    static void SetUpTestSuite() { run_ = RunDemo(file, Bridged()); } \
-    static void TearDownTestSuite() { delete run_; }                  \
-    static DemoRun* run_;                                             \
-  };                                                                  \
-  DemoRun* Fixture::run_ = nullptr
-
-ECVGRASP_BRIDGED_FIXTURE(DemoStandingBridged, "single_standing.json");
-ECVGRASP_BRIDGED_FIXTURE(DemoLyingBridged, "single_lying.json");
-
 // Every bridge segment is where the renderer's depth has a surface (within 3 mm), but for a
 // tenth of them; and at least 20 bridges.
 void ExpectBridgesOnTheTrueSurfaces(const DemoRun& d) {
@@ -305,22 +283,10 @@ void ExpectBridgesOnTheTrueSurfaces(const DemoRun& d) {
   EXPECT_LE(off, bridges / 10);
 }
 
-TEST_F(DemoStandingBridged, TopEdgesOfTheBoxAreCoveredByContours) {
-  ExpectTopEdgesCovered(*run_, 0);
-}
-TEST_F(DemoStandingBridged, BoxAndTableContoursAreNotPairedAsGraspSeeds) {
-  ExpectObjectAndTableNotPairedAsSeeds(*run_);
-}
-TEST_F(DemoStandingBridged, BridgeSegmentsLieOnTheTrueSurfaces) {
-  ExpectBridgesOnTheTrueSurfaces(*run_);
-}
-TEST_F(DemoLyingBridged, TopEdgesOfTheBoxAreCoveredByContours) { ExpectTopEdgesCovered(*run_, 0); }
-TEST_F(DemoLyingBridged, BoxAndTableContoursAreNotPairedAsGraspSeeds) {
-  ExpectObjectAndTableNotPairedAsSeeds(*run_);
-}
-TEST_F(DemoLyingBridged, BridgeSegmentsLieOnTheTrueSurfaces) {
-  ExpectBridgesOnTheTrueSurfaces(*run_);
-}
+// Issue 11 item 3, bridges across print (core/edges/contour_bridges.h, on by default): they lie
+// on the true surfaces.
+TEST_F(DemoStanding, BridgeSegmentsLieOnTheTrueSurfaces) { ExpectBridgesOnTheTrueSurfaces(*run_); }
+TEST_F(DemoLying, BridgeSegmentsLieOnTheTrueSurfaces) { ExpectBridgesOnTheTrueSurfaces(*run_); }
 
 TEST_F(DemoLying, SegmentDepthMedianErrorAtMost2mm) { ExpectDepthMedianAtMost2mm(*run_); }
 TEST_F(DemoLying, TopEdgesOfTheBoxAreCoveredByContours) { ExpectTopEdgesCovered(*run_, 0); }
