@@ -93,14 +93,27 @@ double DepthError(const StereoRig& rig, const Plane& plane, const Texlet& t) {
 
 const Eigen::Vector3d kTilted = Eigen::Vector3d(0.0, -std::sin(0.5), -std::cos(0.5));
 
+// The tilted plane 3 m away at 640x480 with 0.3 px of disparity noise.
+struct FarPlane {
+  StereoRig rig;
+  Plane plane;
+  cv::Mat disparity;
+};
+FarPlane FarNoisyPlane() {
+  FarPlane f{Rig(640, 480, 550), PlaneThrough(kTilted, 3.0), cv::Mat()};
+  f.disparity = PlaneDisparity(
+      f.rig, [&](int) -> const Plane& { return f.plane; }, 0.3, 7);
+  return f;
+}
+
 // 3 m away at 640x480 one cell (3 px radius) sees 0.3 px of noise as tens of degrees of tilt;
 // the adaptive support cuts that error to a few degrees, and its wider plane (which agrees with
 // the cell's within the cell's noise here) gives a better depth too.
 TEST(Texlets, FarNoisyPlaneGetsNormalsAndDepthsFromAWiderSupport) {
-  const StereoRig rig = Rig(640, 480, 550);
-  const Plane plane = PlaneThrough(kTilted, 3.0);
-  const cv::Mat d = PlaneDisparity(
-      rig, [&](int) -> const Plane& { return plane; }, 0.3, 7);
+  const FarPlane far = FarNoisyPlane();
+  const StereoRig& rig = far.rig;
+  const Plane& plane = far.plane;
+  const cv::Mat& d = far.disparity;
   const Compared c = Extract(rig, d);
   ASSERT_GT(c.alone.size(), 2000u);
   ASSERT_EQ(c.alone.size(), c.adaptive.size());
@@ -140,10 +153,9 @@ TEST(Texlets, FarNoisyPlaneGetsNormalsAndDepthsFromAWiderSupport) {
 // normal_support_position_sigmas = 0: a widened texlet keeps its cell's position, disparity and
 // depth noise; only its normal comes from the wider support.
 TEST(Texlets, WithoutTheWidePositionTexletsKeepTheirCellsPositions) {
-  const StereoRig rig = Rig(640, 480, 550);
-  const Plane plane = PlaneThrough(kTilted, 3.0);
-  const cv::Mat d = PlaneDisparity(
-      rig, [&](int) -> const Plane& { return plane; }, 0.3, 7);
+  const FarPlane far = FarNoisyPlane();
+  const StereoRig& rig = far.rig;
+  const cv::Mat& d = far.disparity;
   TexletOptions cell_positions;
   cell_positions.normal_support_position_sigmas = 0;
   const Compared c = Extract(rig, d, cell_positions);
