@@ -39,8 +39,10 @@ struct Faces {
 // Face A: the plane through (0, 0, 0.6) m facing the camera and tilted up like a box front seen
 // from above; face B: face A moved `step` m towards the camera along its normal, then turned by
 // `tilt_deg` about `normal_b_tilt_axis`. Texlet positions carry `noise` m along the normal.
+// With `top_c_deg` > 0, right of the line above kTop is face C (face index 2), B's box's top:
+// B turned by that angle about the image rows' axis where B meets the line at kTop.
 Faces MakeFaces(double step, double noise, const Eigen::Vector3d& normal_b_tilt_axis = {0, 1, 0},
-                double tilt_deg = 0, unsigned seed = 7) {
+                double tilt_deg = 0, unsigned seed = 7, double top_c_deg = 0) {
   Faces f;
   f.grid = HexGrid::For(f.rig.camera.width, f.rig.camera.height, TexletOptions{});
   const Eigen::Vector3d na = Eigen::Vector3d(0, -0.5, -1).normalized();
@@ -49,6 +51,10 @@ Faces MakeFaces(double step, double noise, const Eigen::Vector3d& normal_b_tilt_
       Eigen::AngleAxisd(tilt_deg * kDegToRad, normal_b_tilt_axis.normalized()) * na;
   // B meets A's offset copy along the seam's middle: through pa + step * na.
   const Eigen::Vector3d pb = pa + step * na;
+  const Eigen::Vector3d ray_top = f.rig.camera.RayZ1(SeamU(kTop), kTop);
+  const Eigen::Vector3d pc = nb.dot(pb) / nb.dot(ray_top) * ray_top;
+  const Eigen::Vector3d nc =
+      Eigen::AngleAxisd(-top_c_deg * kDegToRad, Eigen::Vector3d::UnitX()) * nb;
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss(0, 1);
   std::vector<int> index(static_cast<size_t>(f.grid.rows) * f.grid.cols, -1);
@@ -57,9 +63,10 @@ Faces MakeFaces(double step, double noise, const Eigen::Vector3d& normal_b_tilt_
       const Eigen::Vector2d c = f.grid.Centre(row, col);
       if (c.x() < kLeft || c.x() > kRight || c.y() < kTopA || c.y() > kBottom) continue;
       const bool right = c.x() > SeamU(c.y());
-      if (right && c.y() < kTop) continue;
-      const Eigen::Vector3d& n = right ? nb : na;
-      const Eigen::Vector3d& p0 = right ? pb : pa;
+      const bool top = right && c.y() < kTop;
+      if (top && top_c_deg <= 0) continue;
+      const Eigen::Vector3d& n = top ? nc : right ? nb : na;
+      const Eigen::Vector3d& p0 = top ? pc : right ? pb : pa;
       const Eigen::Vector3d ray = f.rig.camera.RayZ1(c.x(), c.y());
       Texlet t;
       t.id = TexletId(static_cast<int>(f.texlets.size()));
@@ -71,7 +78,7 @@ Faces MakeFaces(double step, double noise, const Eigen::Vector3d& normal_b_tilt_
       t.colour = right ? kYellow : kGrey;
       index[row * f.grid.cols + col] = t.id.value;
       f.texlets.push_back(t);
-      f.face.push_back(right ? 1 : 0);
+      f.face.push_back(top ? 2 : right ? 1 : 0);
     }
   }
   // 3D links to every grid neighbour, across the seam too (a 2.5 mm step is well within the
@@ -90,8 +97,11 @@ Faces MakeFaces(double step, double noise, const Eigen::Vector3d& normal_b_tilt_
 }
 
 // A contour on the seam for v in [v0, v1], one segment every 6 px, halfway between the faces,
-// its sides grey and yellow.
-void AddSeamContour(Faces& f, double v0, double v1, double step) {
+// its sides grey and yellow. Its segments for v in [measured_v0, measured_v1] are measured ones
+// (left_index set, as matching gives them); the others are contour bridges (left_index -1). By
+// default none is measured, and the seam is tested on the whole contour.
+void AddSeamContour(Faces& f, double v0, double v1, double step, double measured_v0 = 1,
+                    double measured_v1 = 0) {
   Contour c;
   c.id = ContourId{static_cast<int>(f.contours.size())};
   const Eigen::Vector3d na = Eigen::Vector3d(0, -0.5, -1).normalized();
@@ -103,6 +113,7 @@ void AddSeamContour(Faces& f, double v0, double v1, double step) {
     s.position = (na.dot(Eigen::Vector3d(0, 0, 0.6)) + 0.5 * step) / na.dot(ray) * ray;
     s.colour_left = kYellow;
     s.colour_right = kGrey;
+    if (v >= measured_v0 && v <= measured_v1) s.left_index = static_cast<int>(f.segments.size());
     c.segments.push_back(static_cast<int>(f.segments.size()));
     c.points.push_back(s.position);
     f.segments.push_back(s);
@@ -155,6 +166,31 @@ TEST(Seams, TwoParallelFacesAStepApartGiveOneSeamExtendedToTheirCommonHeight) {
   EXPECT_EQ(cut, between);
   EXPECT_EQ(LinksBetweenFaces(f), 0);
   EXPECT_EQ(Links(f), total - between) << "links within a face were cut";
+}
+
+TEST(Seams, AContourBridgedPastTheCornerIsTestedOnItsMeasuredRun) {
+  // Above kTop, right of the line, is face C (B's box's top, 60 deg from B). The contour's
+  // measured segments cover v 420-500; contour bridges carry it on up to v 230, where its right
+  // side is face C. Its measured run sees A and B and gives the seam, extended by the windows
+  // down to where the faces end and up to where B ends.
+  Faces f = MakeFaces(0.0025, 0.0003, {0, 1, 0}, 0, 7, 60);
+  AddSeamContour(f, 230, 500, 0.0025, 420, 500);
+  const std::vector<Seam> seams =
+      FindSeams(f.contours, f.segments, f.texlets, f.grid, f.rig, SeamOptions{});
+  ASSERT_EQ(seams.size(), 1u);
+  const Seam& s = seams[0];
+  EXPECT_NEAR(s.step, 0.0025, 0.0003) << s;
+  const double tol = 1.5 * f.grid.col_pitch;
+  EXPECT_NEAR(std::min(s.a.y(), s.b.y()), kTop, tol) << s;
+  EXPECT_NEAR(std::max(s.a.y(), s.b.y()), kBottom, tol) << s;
+
+  // The same contour with every segment measured is tested whole: its right side mixes B and C,
+  // no plane fits it, and there is no seam. This is what the runs are for.
+  Faces whole = MakeFaces(0.0025, 0.0003, {0, 1, 0}, 0, 7, 60);
+  AddSeamContour(whole, 230, 500, 0.0025, 230, 500);
+  EXPECT_TRUE(
+      FindSeams(whole.contours, whole.segments, whole.texlets, whole.grid, whole.rig, SeamOptions{})
+          .empty());
 }
 
 TEST(Seams, APrintEdgeOnOneFaceIsNoSeam) {
