@@ -45,6 +45,19 @@ find_package(Threads REQUIRED)
 find_package(TIFF REQUIRED)
 find_path(MUSTACHE_INCLUDE_DIR NAMES mustache.hpp PATH_SUFFIXES kainjow REQUIRED)
 
+# The ecvgrasp executable's allocator (app/heap.h): gperftools' tcmalloc, whose per-thread caches
+# take the stages' many small blocks without glibc's arena lock. Not in the sanitizer and fuzz
+# builds, whose runtimes own malloc.
+option(ECVGRASP_TCMALLOC "Link the ecvgrasp executable against tcmalloc_minimal" ON)
+if(ECVGRASP_TCMALLOC AND NOT ECVGRASP_SANITIZE AND NOT ECVGRASP_FUZZ)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TCMALLOC IMPORTED_TARGET libtcmalloc_minimal)
+  if(NOT TCMALLOC_FOUND)
+    message(FATAL_ERROR "tcmalloc_minimal not found: install libgoogle-perftools-dev "
+                        "(scripts/install-deps.sh) or configure with -DECVGRASP_TCMALLOC=OFF")
+  endif()
+endif()
+
 # Project code is compiled with warnings as errors; third-party headers are included as SYSTEM.
 set(ECVGRASP_WARNINGS -Wall -Wextra -Werror)
 

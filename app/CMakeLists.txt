@@ -25,3 +25,7 @@ target_compile_definitions(ecv_app PRIVATE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(ecvgrasp main.cpp heap.cpp)
 target_compile_options(ecvgrasp PRIVATE ${ECVGRASP_WARNINGS})
 target_link_libraries(ecvgrasp PRIVATE ecv_app CLI11::CLI11 spdlog::spdlog)
+if(TARGET PkgConfig::TCMALLOC)
+  target_link_libraries(ecvgrasp PRIVATE PkgConfig::TCMALLOC)
+  target_compile_definitions(ecvgrasp PRIVATE ECVGRASP_WITH_TCMALLOC)
+endif()

@@ -4,6 +4,9 @@
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
+#ifdef ECVGRASP_WITH_TCMALLOC
+#include <gperftools/malloc_extension.h>
+#endif
 
 #include <algorithm>
 #include <climits>
@@ -14,6 +17,27 @@ namespace ecvgrasp {
 
 HeapSetup PrepareHeap(std::size_t reserve_bytes) {
   HeapSetup setup;
+#ifdef ECVGRASP_WITH_TCMALLOC
+  // tcmalloc is the allocator (the executable links it): glibc's malloc is not used, so none of
+  // its settings below apply. Freed spans stay mapped for the next image instead of being given
+  // back to the system (and faulted in again).
+  MallocExtension::instance()->SetMemoryReleaseRate(0);
+  if (reserve_bytes == 0) return setup;
+  // One block of the reserve's size (address space only, nothing is touched), advised and freed
+  // again: tcmalloc keeps it as one free span and carves the later blocks out of it.
+  void* block = std::malloc(reserve_bytes);
+  if (block == nullptr) return setup;
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = (begin + reserve_bytes) & ~(kHuge - 1);
+  if (last > first && madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) == 0) {
+    setup.huge_pages = true;
+    setup.reserved = last - first;
+  }
+  std::free(block);
+  return setup;
+#else
   mallopt(M_ARENA_MAX, 1);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // bytes: glibc's upper bound for the threshold
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
@@ -47,6 +71,7 @@ HeapSetup PrepareHeap(std::size_t reserve_bytes) {
     setup.reserved = end - first;
   }
   return setup;
+#endif
 #endif
 }
 

@@ -13,6 +13,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libbullet-dev libosmesa6-dev libassimp-dev assimp-testmodels
   libembree-dev libtbb-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libkainjow-mustache-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libtiff-dev
+  libgoogle-perftools-dev
   chromium parallel
 )
 # Node.js for the browser test; a machine may already carry a Node.js with its own npm.
