@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -196,6 +197,34 @@ std::string LinkFates(const Analysed& a, F&& in_group) {
   return out;
 }
 
+// Not asserted: how much SGBM's sub-pixel disparities lock to whole pixels. The mean error
+// against the truth's disparity, in 1/8 px bins of the truth's fractional part (matches more than
+// 2 px off left out): unbiased disparities give about 0 in every bin, disparities locked to the
+// nearest whole pixel give -frac below 0.5 and 1 - frac above. And the share of disparities on a
+// whole pixel (SGBM's steps are 1/16 px: 6.25% when the fractional parts are uniform).
+void PrintPixelLocking(const cv::Mat& disparity, const Rendered& r) {
+  std::array<double, 8> sum{}, count{};
+  long valid = 0, whole = 0;
+  for (int v = 0; v < disparity.rows; ++v) {
+    for (int u = 0; u < disparity.cols; ++u) {
+      const float d = disparity.at<float>(v, u);
+      const float z = r.frame.gt.depth.at<float>(v, u);
+      if (!std::isfinite(d) || !(z > 0) || !std::isfinite(z)) continue;
+      ++valid;
+      whole += d == std::floor(d);
+      const double truth = r.frame.rig.DisparityFromDepth(z);
+      if (std::abs(d - truth) > 2) continue;
+      const int bin = std::min(7, static_cast<int>(8 * (truth - std::floor(truth))));
+      sum[bin] += d - truth;
+      ++count[bin];
+    }
+  }
+  std::printf("disparity error (px) by the truth's fractional part in 1/8 px bins:");
+  for (int b = 0; b < 8; ++b) std::printf(" %+.2f", count[b] > 0 ? sum[b] / count[b] : 0.0);
+  std::printf("; %.1f%% of %ld disparities on a whole pixel\n", 100.0 * whole / std::max(1L, valid),
+              valid);
+}
+
 class ScaleSuite : public ::testing::TestWithParam<ScaleScene> {};
 
 TEST_P(ScaleSuite, EveryBoxFaceIsOneSurface) {
@@ -234,6 +263,7 @@ TEST_P(ScaleSuite, MedianTexletDepthErrorUnderHalfAPercent) {
   const Rendered r = Render(GetParam().file);
   const TextureBranchOptions o = TextureOptionsFor(r);
   const cv::Mat disparity = ComputeDisparity(r.frame.left, r.frame.right, r.frame.rig, o.disparity);
+  PrintPixelLocking(disparity, r);
   const std::vector<Texlet> texlets =
       ExtractTexlets(r.frame.left, disparity, r.frame.rig, o.texlets);
   std::vector<double> err, normal_err, normal_sigma;
