@@ -34,6 +34,11 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+# The project's libraries link OpenCV without imgcodecs, which pulls in about 110 more shared
+# libraries: core/io/image_codecs.h opens it at run time. Tests and benchmarks that call
+# cv::imread or cv::imwrite themselves link it.
+set(ECVGRASP_OPENCV_LIBS opencv_core opencv_imgproc opencv_calib3d)
+find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)

@@ -2,7 +2,7 @@
 # Benchmarks (Google Benchmark), e.g. build/bench/render_bench --benchmark_repetitions=5.
 # Figures are reported in issue notes; nothing here is asserted by a test.
 add_library(ecv_bench_support INTERFACE)
-target_link_libraries(ecv_bench_support INTERFACE ecv_render_embree ecv_scene)
+target_link_libraries(ecv_bench_support INTERFACE ecv_render_embree ecv_scene opencv_imgcodecs)
 target_compile_definitions(ecv_bench_support INTERFACE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ecvgrasp_bench(<name> [DEPS ...]): <name>.cpp against the scene loader and the renderer.
@@ -25,4 +25,4 @@ ecvgrasp_bench(inspection_bench DEPS ecv_render_osmesa)  # one OSMesa 3D view
 # matcher and disparity range, reprojection, a binary PLY. A plain program, not a Google Benchmark.
 add_executable(sgbm_to_ply sgbm_to_ply.cpp)
 target_compile_options(sgbm_to_ply PRIVATE ${ECVGRASP_WARNINGS})
-target_link_libraries(sgbm_to_ply PRIVATE ecv_stereo)
+target_link_libraries(sgbm_to_ply PRIVATE ecv_stereo opencv_imgcodecs)

@@ -25,7 +25,9 @@ function(ecvgrasp_test name)
   cmake_parse_arguments(ARG "EXPECT_FAILURE" "" "SOURCES;DEPS;KNOWN_FAILURES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${ECVGRASP_WARNINGS})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} ecv_testing GTest::gtest GTest::gtest_main)
+  # opencv_imgcodecs: tests read and write images with cv::imread / cv::imwrite directly.
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} ecv_testing opencv_imgcodecs GTest::gtest
+                                        GTest::gtest_main)
   set(filter_args "")
   if(ARG_KNOWN_FAILURES)
     list(JOIN ARG_KNOWN_FAILURES ":" excluded)

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/common/errors.h"
+#include "core/io/image_codecs.h"
 #include "core/io/read_file.h"
 
 namespace ecvgrasp {
@@ -289,17 +290,21 @@ cv::Mat DecodeImage(const std::string& bytes, int imread_flags, const std::strin
     try {
       const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U,
                            const_cast<char*>(bytes.data()));
-      image = cv::imdecode(buffer, imread_flags);
+      image = internal::OpenCvDecode(buffer, imread_flags);
     } catch (const cv::Exception& e) {
       complaint = e.what();
       image.release();
     }
   };
-  {
+  // A plain PNG (a pair's usual format) without OpenCV's imgcodecs (image_codecs.h); libpng's
+  // complaint, if any, comes back as text, nothing is printed.
+  const bool direct = internal::DecodePngDirectly(bytes, imread_flags, image, complaint) !=
+                      internal::DirectDecode::kNotHandled;
+  if (!direct) {
     StderrCapture quiet(StderrCapture::Mode::kShared);
     decode();
   }
-  if (image.empty() && complaint.empty()) {
+  if (!direct && image.empty() && complaint.empty()) {
     // Once more with stderr to itself, for the decoder's own words.
     StderrCapture capture(StderrCapture::Mode::kExclusive);
     decode();
@@ -343,7 +348,7 @@ void WriteEncoded(const std::filesystem::path& file, const char* ext, const char
                   const cv::Mat& image, const std::vector<int>& params) {
   std::vector<unsigned char> bytes;
   try {
-    if (!cv::imencode(ext, image, bytes, params)) {
+    if (!internal::OpenCvEncode(ext, image, bytes, params)) {
       throw WorkError(fmt::format("{}: cannot encode {}", file.string(), format));
     }
   } catch (const cv::Exception& e) {

@@ -61,7 +61,8 @@ StereoFrame ReadStereoFrameDir(const fs::path& dir) {
   StereoFrame frame = ReadRectifiedPair(dir / "left.png", dir / "right.png", dir / "calib.yml");
   if (fs::exists(dir / "gt" / "depth.tiff")) {
     frame.gt.depth = ReadFloatTiff(dir / "gt" / "depth.tiff");
-    frame.gt.ids = cv::imread((dir / "gt" / "ids.png").string(), cv::IMREAD_UNCHANGED);
+    frame.gt.ids = ReadImageFile(dir / "gt" / "ids.png", cv::IMREAD_UNCHANGED,
+                                 (dir / "gt" / "ids.png").string(), "");
     frame.gt.normals = ReadFloatTiff(dir / "gt" / "normals.tiff");
   }
   return frame;

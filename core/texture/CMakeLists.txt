@@ -5,4 +5,4 @@
 ecvgrasp_library(ecv_texture
   SOURCES texlet.cpp seams.cpp surfling.cpp surface.cpp table.cpp link_decisions.cpp surface_truth.cpp
           texture_branch.cpp
-  DEPS ecv_edges ecv_stereo ecv_io ecv_geometry ${OpenCV_LIBS})
+  DEPS ecv_edges ecv_stereo ecv_io ecv_geometry ${ECVGRASP_OPENCV_LIBS})

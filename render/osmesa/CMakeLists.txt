@@ -14,7 +14,7 @@ ecvgrasp_library(ecv_render_osmesa
                  DEPS ecv_scene ecv_geometry ecv_edges ecv_texture ecv_hand ecv_grasp ecv_overlay_util
                       ecv_overlay_grasp assimp::assimp
                       fmt::fmt
-                      ${OpenCV_LIBS} ${CMAKE_DL_LIBS})
+                      ${ECVGRASP_OPENCV_LIBS} ${CMAKE_DL_LIBS})
 target_include_directories(ecv_render_osmesa SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 
 # Recorded trial frames (core/sim) as animation poses: apart, so ecv_render_osmesa needs no Bullet.

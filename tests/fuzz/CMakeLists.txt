@@ -5,7 +5,7 @@ add_library(ecv_fuzz_targets STATIC fuzz_targets.cpp fuzz_mutator.cpp)
 target_include_directories(ecv_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(ecv_fuzz_targets PRIVATE ${ECVGRASP_WARNINGS})
 target_compile_definitions(ecv_fuzz_targets PRIVATE ECVGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(ecv_fuzz_targets PUBLIC ecv_scene ecv_io ecv_grasp_file ecv_sim)
+target_link_libraries(ecv_fuzz_targets PUBLIC ecv_scene ecv_io ecv_grasp_file ecv_sim opencv_imgcodecs)
 
 ecvgrasp_test(fuzz_loop_test SOURCES fuzz_loop_test.cpp DEPS ecv_fuzz_targets)
 
