@@ -161,11 +161,13 @@ double SinToEpipolar(const LineSegment3D& s) { return std::abs(std::sin(s.orient
 constexpr double kMaxStretch = 3.4;
 
 // Neighbourhood support: a correct match on a surface or along an edge has neighbours (in the
-// left image) whose disparities agree up to the disparity gradient of a slanted surface; a
+// left image) whose disparities agree up to the disparity gradient of a slanted surface (which
+// falls with depth: support_slope * baseline / depth px per px); a
 // wrong match on repetitive texture (wood grain, stripes) has a disparity its neighbours do not
 // share. Keeps the segments with at least `min_support` such neighbours.
 std::vector<LineSegment3D> KeepSupported(std::vector<LineSegment3D> segments,
-                                         const MatchingOptions& o, double spacing, double min_sin) {
+                                         const MatchingOptions& o, double spacing, double min_sin,
+                                         double baseline) {
   const double radius = o.support_radius * spacing;
   const double cell = std::max(1.0, radius);
   std::unordered_map<long long, std::vector<int>> grid;
@@ -181,6 +183,8 @@ std::vector<LineSegment3D> KeepSupported(std::vector<LineSegment3D> segments,
   for (const LineSegment3D& s : segments) {
     int support = 0;
     const Eigen::Vector2d& p = s.position_left;
+    // px per px of image distance: the disparity gradient of the steepest allowed plane here.
+    const double gradient = o.support_slope * baseline / std::max(s.position.z(), 1e-6);
     for (int dy = -1; dy <= 1 && support < o.min_support; ++dy) {
       for (int dx = -1; dx <= 1 && support < o.min_support; ++dx) {
         const auto it = grid.find(key(p.x() + dx * cell, p.y() + dy * cell));
@@ -195,7 +199,7 @@ std::vector<LineSegment3D> KeepSupported(std::vector<LineSegment3D> segments,
           const double stretch =
               1 / std::max(min_sin, std::min(SinToEpipolar(s), SinToEpipolar(t)));
           if (std::abs(t.disparity - s.disparity) <=
-              (o.lr_tolerance + o.support_gradient * dist) * std::min(stretch, kMaxStretch)) {
+              (o.lr_tolerance + gradient * dist) * std::min(stretch, kMaxStretch)) {
             ++support;
           }
         }
@@ -256,8 +260,8 @@ void MatchingOptions::Check() const {
   if (!(min_confidence >= 0 && min_confidence <= 1)) fail("min_confidence", "must be in [0, 1]");
   if (min_support < 0 || min_support > 50) fail("min_support", "must be in [0, 50]");
   if (!(support_radius > 0 && support_radius <= 50)) fail("support_radius", "must be in (0, 50]");
-  if (!(support_gradient >= 0 && support_gradient <= 2)) {
-    fail("support_gradient", "must be in [0, 2] px/px");
+  if (!(support_slope >= 0 && support_slope <= 10)) {
+    fail("support_slope", "must be in [0, 10] (tangent of a slant)");
   }
   if (!(disparity_sigma >= 0 && disparity_sigma <= 5)) {
     fail("disparity_sigma", "must be in [0, 5] px");
@@ -354,8 +358,9 @@ std::vector<LineSegment3D> MatchPrimitives(const std::vector<EdgePrimitive2D>& l
   for (size_t k = 0; k < fl.size(); ++k) {
     if (matched[k]) out.push_back(std::move(found[k]));
   }
-  return options.min_support > 0 ? KeepSupported(std::move(out), options, spacing_hint, min_sin)
-                                 : out;
+  return options.min_support > 0
+             ? KeepSupported(std::move(out), options, spacing_hint, min_sin, rig.baseline)
+             : out;
 }
 
 }  // namespace ecvgrasp

@@ -68,8 +68,11 @@ struct MatchingOptions {
   double min_confidence = 0.05;     // [0,1]: segments below it are dropped
   int min_support = 3;              // segments: neighbours with an agreeing disparity needed
   double support_radius = 4.0;      // primitive lengths: neighbourhood of the support test
-  double support_gradient = 0.25;   // px/px: disparity change allowed per px of distance
-  double disparity_sigma = 0.1;     // px: a matched segment's disparity noise (depth_sigma)
+  // The steepest surface the support allows, as the tangent of its slant: a plane's disparity
+  // changes by slope * baseline / depth px per px, so the tolerance scales with depth (issue 11):
+  // 1.35 is 0.25 px/px at 0.65 m with the demo's 12 cm baseline, 0.054 px/px at 3 m.
+  double support_slope = 1.35;
+  double disparity_sigma = 0.1;  // px: a matched segment's disparity noise (depth_sigma)
 
   template <class V>
   void Visit(V&& v) {
@@ -97,8 +100,8 @@ struct MatchingOptions {
       "segments: neighbours with agreeing disparity (0 = off); in [0, 50]");
     v("support_radius", support_radius,
       "primitive lengths: support neighbourhood radius; in (0, 50]");
-    v("support_gradient", support_gradient,
-      "px/px: disparity gradient allowed in the support; in [0, 2]");
+    v("support_slope", support_slope,
+      "tan of slant: steepest surface in the support, slope * baseline / depth px/px; in [0, 10]");
     v("disparity_sigma", disparity_sigma,
       "px: disparity noise of a matched segment, its depth_sigma; in [0, 5]");
   }

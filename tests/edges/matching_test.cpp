@@ -185,5 +185,29 @@ TEST(Matching, LeftRightCheckDropsAMatchTheRightPrimitiveDoesNotReturn) {
   EXPECT_NEAR(alone[0].disparity, 40, 1e-9);
 }
 
+// A column of four vertical primitives 6 px apart whose disparity grows by 0.4 px per px down the
+// column: a surface steep in disparity. Near (about 0.35 m) a plane that steep is an ordinary
+// slanted face and the support test keeps all four; far (about 1.25 m) the same disparity
+// gradient would take a plane close to edge-on (a plane's disparity gradient is its slant's
+// tangent times baseline / depth), and the support test drops them.
+TEST(Matching, SupportAllowsAGradientThatFallsWithDepth) {
+  auto column = [](double d0, const MatchingOptions& o) {
+    std::vector<EdgePrimitive2D> left, right;
+    for (int i = 0; i < 4; ++i) {
+      const double y = 100 + 6 * i;
+      left.push_back(Vertical(180, y));
+      right.push_back(Vertical(180 - (d0 + 0.4 * (y - 100)), y));
+    }
+    return MatchPrimitives(left, right, SmallRig(), o);
+  };
+  const auto near = column(100, MatchingOptions{});  // 0.36 - 0.34 m: 0.45 px/px allowed
+  EXPECT_EQ(near.size(), 4u);
+  for (const auto& s : near) EXPECT_LT(s.position.z(), 0.37);
+  EXPECT_TRUE(column(26, MatchingOptions{}).empty());  // 1.38 - 1.15 m: 0.12 - 0.14 px/px
+  MatchingOptions steep;
+  steep.support_slope = 5;  // tan 79 deg: 0.43 - 0.52 px/px there
+  EXPECT_EQ(column(26, steep).size(), 4u);
+}
+
 }  // namespace
 }  // namespace ecvgrasp

@@ -42,10 +42,12 @@ ecvgrasp_test(scale_test
     # Median texlet depth error 22.5 mm = 0.75% of 3 m (640x480; 26.2 mm = 0.87% before widened
     # texlets took their position from their wider plane).
     Boxes/ScaleSuite.MedianTexletDepthErrorUnderHalfAPercent/boxes_3m_640x480
-    # Median segment depth error 44.9 mm = 1.50% of 3 m (640x480; 1.65% before primitives were
-    # placed on their fitted line, 1.53% before matching.min_support 2 -> 3). Most segments are
-    # on the table's wood, whose 8 mm rings are 1.5 px apart there: a quarter of them are matched
-    # a ring off. 2 m passes: 0.65 -> 0.53 -> 0.47%.
+    # Median segment depth error 30.6 mm = 1.02% of 3 m (640x480; 1.46% before the support test's
+    # gradient fell with depth, matching.support_slope; 1.65% before primitives were placed on
+    # their fitted line, 1.53% before matching.min_support 2 -> 3). Most segments are on the
+    # table's wood, whose 8 mm rings are 1.5 px apart there, and most of those join no contour:
+    # the 90 segments on contours have a median of 10.3 mm. 2 m passes: 0.65 -> 0.53 -> 0.47 ->
+    # 0.33%.
     Boxes/ScaleSuite.MedianSegmentDepthErrorUnderHalfAPercent/boxes_3m_640x480
     # The board's best surface holds 73.4% of its 2031 texlets (66.2% before widened texlets'
     # positions, 51.6% before the adaptive normal support, 40.4% before the allowance; surfaces.noise_sigmas = 2 gives 77.6%, 94.6%
