@@ -56,11 +56,12 @@ struct ContourOptions {
                                        // positions re-estimate a segment's direction (0 = off)
   // Bridges across print (core/edges/contour_bridges.h): two segments on one straight line in
   // the left image, up to bridge_max_distance apart, get bridge segments at every primitive
-  // length of the gap that both images confirm, on the line fitted to the segments on it.
-  // At 16 the demo's saltbox's top edges are 81 / 94 / 62 / 78% (standing) and 82 / 84 / 80 /
-  // 96% (lying) covered (81 / 70 / 25 / 72% and 86 / 38 / 62 / 21% without). Goes with
-  // relations.table_fraction 0.8, relations.between_* (print lines on two faces of a box are
-  // no grasp seed) and seams tested on runs of measured segments.
+  // length of the gap that both images confirm, on the line fitted to the segments on it (and
+  // to the corners where it meets better conditioned lines; min_segments is the fewest
+  // segments of such a line). At 16 the demo's saltbox's top edges are 81 / 94 / 75 / 78%
+  // (standing) and 82 / 84 / 80 / 96% (lying) covered (81 / 70 / 25 / 72% and 86 / 38 / 62 /
+  // 21% without). Goes with relations.table_fraction 0.8, relations.between_* (print lines on
+  // two faces of a box are no grasp seed) and seams tested on runs of measured segments.
   double bridge_max_distance = 16.0;  // segment lengths (3D distance); 0 = no bridges
   double bridge_max_angle = 8.0;      // deg: each 2D tangent vs the connecting vector
   double bridge_min_step = 10.0;      // Delta E: colour step across the line, in each image

@@ -2,17 +2,12 @@
 # Known failures (issue 13): requirements the edge branch does not meet yet, with the figures
 # measured when they were registered (README.md, "Known limits"). Remove an entry when it passes.
 ecvgrasp_test(edges_test
-  SOURCES primitives_test.cpp matching_test.cpp contours_test.cpp edge_scene_test.cpp
-          rectify_test.cpp edge_demo_test.cpp edge_test_scene.cpp edge_gt.cpp
+  SOURCES primitives_test.cpp matching_test.cpp contours_test.cpp contour_bridges_test.cpp
+          edge_scene_test.cpp rectify_test.cpp edge_demo_test.cpp edge_test_scene.cpp edge_gt.cpp
   DEPS ecv_edges ecv_overlay_edges ecv_render_embree ecv_scene
   KNOWN_FAILURES
-    # Top edges covered by one contour: 81 / 94 / 62 / 78% (70% needed; edge 2: one end's
-    # disparity 1.6 px off wins the bridge's line fit); 81 / 70 / 25 / 72% without contour bridges.
-    DemoStanding.TopEdgesOfTheBoxAreCoveredByContours
-    # Top edges 0 and 2: facing colours Delta E 24.6 (20 allowed), coplanarity 2.2 deg.
+    # Top edges 0 and 2: facing colours Delta E 27.6 (20 allowed), coplanarity 0.9 deg.
     DemoStanding.OppositeTopEdgesAreCoplanarAndCocoloured
-    # Top edges 1 and 3: coplanarity 13.5 deg (edges 0 and 2: 0.1 deg, Delta E 0.4, a seed).
-    DemoLying.OppositeTopEdgesAreCoplanarAndCocoloured
     # The can's top rim: the best contour covers 25% of its 104 visible samples.
     DemoDoubleApart.CanRimIsCoveredByOneOfItsContours
     # Tea box top edges covered by one contour: 90 / 13 / 84 / 11%.
