@@ -2,8 +2,10 @@
 // Contour bridges (core/edges/contour_bridges.h) on synthetic segments over a synthetic pair:
 // a plane 0.6 m in front of the camera (disparity 220 px everywhere) shows a light figure on a
 // dark background, and the segments lie on the figure's outline with gaps between them, as
-// matching would give them where print breaks an outline. Checked: a corner with a better
-// conditioned line decides where only one segment beyond the gap is left.
+// matching would give them where print breaks an outline. Checked: the bridge's disparity
+// follows the line that most segments agree with, not one end that is off; a corner with a
+// better conditioned line decides where only one segment beyond the gap is left; a gap longer
+// than bridge_max_distance is not bridged.
 #include "core/edges/contour_bridges.h"
 
 #include <gtest/gtest.h>
@@ -80,6 +82,72 @@ double ColourOffset(const StereoFrame& frame) {
 
 Eigen::Vector2d Unit(double deg) {
   return Eigen::Vector2d(std::cos(deg * kDegToRad), std::sin(deg * kDegToRad));
+}
+
+// A straight outline at 30 deg to the rows through (640, 480): `before` segments, a gap of
+// `gap` steps (no segments at gap - 1 positions), `after` segments; the first segment after
+// the gap has its disparity off by `end_error` px.
+std::vector<LineSegment3D> BrokenLine(const StereoFrame& frame, int before, int gap, int after,
+                                      double end_error) {
+  const Eigen::Vector2d p0(640, 480), t = Unit(30);
+  const double d = frame.rig.DisparityFromDepth(kZ);
+  std::vector<LineSegment3D> segments;
+  for (int k = 0; k < before + gap + after; ++k) {
+    if (k >= before && k < before + gap - 1) continue;
+    const bool end = k == before + gap - 1;
+    segments.push_back(Segment(frame.rig, p0 + (k - before) * kStep * t, t,
+                               d + (end ? end_error : 0), static_cast<int>(segments.size())));
+  }
+  return segments;
+}
+
+StereoFrame HalfPlanePair() {
+  const Eigen::Vector2d p0(640, 480), t = Unit(30);
+  return RenderPair([=](const Eigen::Vector2d& q) { return Side(q, p0, t); });
+}
+
+TEST(BridgeContourGaps, BridgeFollowsTheLineOfTheMajorityNotAnEndThatIsOff) {
+  const StereoFrame frame = HalfPlanePair();
+  const double d = frame.rig.DisparityFromDepth(kZ);
+  // 8 segments, a gap of 9 steps, 8 segments; the one right after the gap 1.5 px off.
+  const std::vector<LineSegment3D> segments = BrokenLine(frame, 8, 9, 8, 1.5);
+  const ContourOptions options;
+  const std::vector<LineSegment3D> bridges =
+      BridgeContourGaps(frame, segments, options, ColourOffset(frame));
+  // Every position of the gap (8 of them, a step apart) is confirmed, at the majority's
+  // disparity: interpolating to the end that is off would put the last one 1.3 px off. The end
+  // that is off does not close the gap from the last segment before it to the segment after
+  // it (matching at another depth), so that gap gives one more position, at its place.
+  ASSERT_EQ(bridges.size(), 9u);
+  const Eigen::Vector2d p0(640, 480), t = Unit(30);
+  int at_end = 0;
+  for (const LineSegment3D& b : bridges) {
+    EXPECT_EQ(b.left_index, -1);
+    EXPECT_EQ(b.right_index, -1);
+    EXPECT_NEAR(b.disparity, d, 0.05) << "bridge at " << b.position_left.transpose();
+    EXPECT_NEAR(Side(b.position_left, p0, t), 0.0, 0.05);
+    // From the first position of the gap (p0) to the end that is off (8 steps on).
+    const double along = (b.position_left - p0).dot(t);
+    EXPECT_GT(along, -0.5 * kStep);
+    EXPECT_LT(along, 8.5 * kStep);
+    at_end += along > 7.5 * kStep;
+    EXPECT_NEAR(b.position.z(), kZ, 1e-4);
+  }
+  EXPECT_EQ(at_end, 1);
+}
+
+TEST(BridgeContourGaps, AGapLongerThanTheMaximumDistanceIsNotBridged) {
+  const StereoFrame frame = HalfPlanePair();
+  // A gap of 20 segment lengths: more than bridge_max_distance (16) ...
+  const std::vector<LineSegment3D> segments = BrokenLine(frame, 8, 20, 8, 0.0);
+  ContourOptions options;
+  ASSERT_LT(options.bridge_max_distance, 20);
+  EXPECT_TRUE(BridgeContourGaps(frame, segments, options, ColourOffset(frame)).empty());
+  // ... but within 24, which bridges it; and 0 turns bridges off.
+  options.bridge_max_distance = 24;
+  EXPECT_EQ(BridgeContourGaps(frame, segments, options, ColourOffset(frame)).size(), 19u);
+  options.bridge_max_distance = 0;
+  EXPECT_TRUE(BridgeContourGaps(frame, segments, options, ColourOffset(frame)).empty());
 }
 
 // A corner at (700, 400): a near-horizontal outline (20 deg to the rows, as a box's back edge)
