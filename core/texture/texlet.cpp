@@ -60,6 +60,9 @@ void TexletOptions::Check() const {
   if (!(disparity_sigma >= 0 && std::isfinite(disparity_sigma))) {
     Fail("disparity_sigma", fmt::format("must be >= 0 px, got {}", disparity_sigma));
   }
+  if (!(slant_gradient_noise >= 0 && std::isfinite(slant_gradient_noise))) {
+    Fail("slant_gradient_noise", fmt::format("must be >= 0, got {}", slant_gradient_noise));
+  }
   if (!(link_noise_sigmas >= 0 && std::isfinite(link_noise_sigmas))) {
     Fail("link_noise_sigmas", fmt::format("must be >= 0, got {}", link_noise_sigmas));
   }
@@ -242,6 +245,16 @@ double SampleVariance(double ss, int n, double floor) {
   return std::max(ss / std::max(1, n - 3), floor * floor) * std::min<double>(n, kCorrelatedPixels);
 }
 
+// The covariance (of a, b, k) that the slant adds to a disparity plane fitted within a reach of
+// reach_radii cell radii: noise * |g|^2 / reach on each gradient component
+// (TexletOptions::slant_gradient_noise).
+Eigen::Matrix3d SlantCovariance(const DisparityPlane& plane, double noise, double reach_radii) {
+  const double s = noise * (plane.a * plane.a + plane.b * plane.b) / reach_radii;
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  c(0, 0) = c(1, 1) = s * s;
+  return c;
+}
+
 // The 3D normal (unit, towards the camera) of a disparity plane and its direction's standard
 // deviation (rad) from the plane's covariance `cov` (of a, b, k). false when degenerate.
 bool NormalOfPlane(const DisparityPlane& plane, const Eigen::Matrix3d& cov, const StereoRig& rig,
@@ -367,9 +380,13 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
     t.confidence = valid_fraction * inlier_fraction;
     t.plane_rms = std::sqrt(ss / inliers);
     // The plane's covariance: residual variance (at least disparity_sigma^2) times (A^T A)^-1,
-    // times the pixels counted as one sample (kCorrelatedPixels, capped at the inliers).
+    // times the pixels counted as one sample (kCorrelatedPixels, capped at the inliers), plus the
+    // slant's gradient noise (slant_gradient_noise), which the residuals do not show.
     const double sigma2 = SampleVariance(ss, inliers, options.disparity_sigma);
-    const Eigen::Matrix3d cov = sigma2 * plane.normal_matrix.inverse();
+    Eigen::Matrix3d cov = sigma2 * plane.normal_matrix.inverse();
+    if (options.slant_gradient_noise > 0) {
+      cov += SlantCovariance(plane, options.slant_gradient_noise, 1.0);
+    }
     const Eigen::Vector3d at(centroid.x() - centre.x(), centroid.y() - centre.y(), 1.0);
     t.depth_sigma =
         t.position.z() * std::sqrt(std::max(0.0, at.dot(cov * at))) / (d_at + rig.doffs);
@@ -422,9 +439,12 @@ std::vector<Texlet> ExtractTexlets(const cv::Mat& left_bgr, const cv::Mat& dispa
       if (wide_var > std::pow(options.normal_support_rms_ratio, 2) * cell_var) {
         break;
       }
-      const Eigen::Matrix3d next_cov =
+      Eigen::Matrix3d next_cov =
           SampleVariance(wide_ss, static_cast<int>(px.size()), options.disparity_sigma) *
           next.normal_matrix.inverse();
+      if (options.slant_gradient_noise > 0) {
+        next_cov += SlantCovariance(next, options.slant_gradient_noise, reach_radii);
+      }
       DisparityPlane pinned = next;  // through the cell's own disparity at its centroid
       pinned.k = d_at - next.a * (centroid.x() - centre.x()) - next.b * (centroid.y() - centre.y());
       Eigen::Vector3d normal;

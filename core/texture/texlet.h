@@ -66,6 +66,21 @@ struct TexletOptions {
   // px: the least disparity noise per pixel a cell's fit assumes (its residuals can be smaller
   // where SGBM's smoothing flattens weak texture); sets depth_sigma and normal_sigma.
   double disparity_sigma = 0.1;
+  // px/px per (px/px)^2: the disparity gradient's own noise on a slanted surface, per image axis:
+  // slant_gradient_noise |g|^2 for a plane of gradient g (px/px) fitted to one cell, falling as
+  // 1 / reach over a wider support (in cell radii). SGBM's fronto-parallel window and smoothness
+  // bend a slanted face's disparities over regions of about a cell, so the cell's own residuals
+  // do not show it (a cluster-robust estimate from them changes nothing). On the demo scenes the
+  // median gradient error is 0.01 px/px on the table (|g| 0.17), 0.03-0.04 on box faces (0.2-0.27)
+  // and 0.13 on the standing saltbox's shadowed face (0.45, seen at 66 deg): 0.5 |g|^2 matches
+  // the boxes, and makes those texlets widen their support (normal_support). 0 = off, the
+  // default: 0.5 halves the median texlet normal error on the demo box faces (the shadowed face
+  // 11.1 -> 5.8 deg, the others 4-6 -> 2-4 deg) and with surflings.join_small_pools takes the
+  // shadowed face to 55% in two surfaces (32% without), but demo/double_touching's two boxes then
+  // share a surface (a surfling straddles the seam's end) and the near table's pinned
+  // disparities become a surface of their own; with those fixed (session note s5-shadow),
+  // GraspDemo's s2EGA1 contact normals are 18 deg off (15 allowed).
+  double slant_gradient_noise = 0.0;
 
   template <class V>
   void Visit(V&& v) {
@@ -98,6 +113,9 @@ struct TexletOptions {
       "in quadrature (0 = off); in [0, inf)");
     v("disparity_sigma", disparity_sigma,
       "px: least disparity noise per pixel assumed in a cell's plane fit; in [0, inf)");
+    v("slant_gradient_noise", slant_gradient_noise,
+      "px/px per (px/px)^2: disparity-gradient noise of a slanted cell, times |gradient|^2, "
+      "falling as 1 / reach (0 = off); in [0, inf)");
   }
   void Check() const;  // throws InputError("--set", "texlets.<field>", ...)
 };
@@ -119,7 +137,8 @@ struct Texlet {
   double confidence = 0;  // [0,1]: valid fraction x plane inlier fraction
   double plane_rms = 0;   // px: RMS disparity residual of the inliers to the cell plane
   // Standard deviations from the cell plane's fit (its residuals, at least
-  // TexletOptions::disparity_sigma, neighbouring pixels counted as correlated): of the depth of
+  // TexletOptions::disparity_sigma, neighbouring pixels counted as correlated, plus
+  // slant_gradient_noise on the gradient): of the depth of
   // `position` (m, Z^2 sigma_d / (f B)) and of the normal's direction (rad).
   double depth_sigma = 0;
   double normal_sigma = 0;

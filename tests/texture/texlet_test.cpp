@@ -185,6 +185,45 @@ TEST(Texlets, NearCleanPlaneKeepsEachCellsOwnNormal) {
   }
 }
 
+// SGBM bends a slanted face's disparities over about a cell, which the cell's residuals do not
+// show: with slant_gradient_noise (0.5 here; off by default) a cell's normal noise carries
+// 0.5 |g|^2 on each gradient component. A
+// face seen at 66 deg (the box side turned 30 deg off the view, |g| about 0.45 px/px at 0.6 m)
+// gets a cell normal_sigma several times the clean fit's; a fronto-parallel one (g = 0 but for
+// the noise) keeps it.
+TEST(Texlets, ASlantedCellsNormalNoiseGrowsWithItsDisparityGradient) {
+  const StereoRig rig = Rig(1280, 960, 1100);
+  const Eigen::Vector3d steep =
+      Eigen::AngleAxisd(66 * kDegToRad, Eigen::Vector3d::UnitY()) * Eigen::Vector3d(0, 0, -1);
+  const cv::Mat grey(rig.camera.height, rig.camera.width, CV_8UC3, cv::Scalar(128, 128, 128));
+  TexletOptions with, without;
+  with.normal_support = without.normal_support = 1;  // the cell alone
+  with.slant_gradient_noise = 0.5;
+  without.slant_gradient_noise = 0;
+  for (const Eigen::Vector3d& n : {steep, Eigen::Vector3d(0, 0, -1)}) {
+    const Plane plane = PlaneThrough(n, 0.6);
+    const cv::Mat d = PlaneDisparity(
+        rig, [&](int) -> const Plane& { return plane; }, 0.05, 17);
+    const std::vector<Texlet> a = ExtractTexlets(grey, d, rig, with);
+    const std::vector<Texlet> b = ExtractTexlets(grey, d, rig, without);
+    ASSERT_GT(a.size(), 1000u);
+    ASSERT_EQ(a.size(), b.size());
+    std::vector<double> ratio;
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].normal, b[i].normal);
+      ratio.push_back(a[i].normal_sigma / b[i].normal_sigma);
+    }
+    const bool fronto = n.z() < -0.999;
+    std::printf("%s plane: cell normal_sigma with / without the slant noise, median %.2f\n",
+                fronto ? "fronto-parallel" : "66 deg", Median(ratio));
+    if (fronto) {
+      EXPECT_LT(Median(ratio), 1.01);
+    } else {
+      EXPECT_GT(Median(ratio), 3.0);
+    }
+  }
+}
+
 // Two noisy faces 60 deg apart meet in a vertical fold: a texlet next to it (its cell on one
 // face, up to three cells away) widens its support on its own face only: the pixels it takes in
 // lie on its latest plane. (The stop on the wider plane's residuals, normal_support_rms_ratio,
