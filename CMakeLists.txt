@@ -65,6 +65,12 @@ endif()
 
 # Project code is compiled with warnings as errors; third-party headers are included as SYSTEM.
 set(ECVGRASP_WARNINGS -Wall -Wextra -Werror)
+if(ECVGRASP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12's flow warnings (-Wmaybe-uninitialized, -Warray-bounds) misfire inside libstdc++
+  # (<regex>, <algorithm>) under the sanitizers' instrumentation: there they stay warnings. The
+  # plain build, which CI runs, keeps them errors.
+  set(ECVGRASP_WARNINGS -Wall -Wextra)
+endif()
 
 # ecvgrasp_library(<name> SOURCES ... DEPS ...): one library per concept folder.
 function(ecvgrasp_library name)

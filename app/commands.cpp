@@ -198,6 +198,9 @@ void RunRender(const fs::path& scene_file, const fs::path& out, const CommonArgs
   spdlog::info("wrote {}", staged.final_path().string());
 }
 
+// What RunAnalyze leaves to the process exit (see there); never read.
+const AnalysisResult* g_analysis_kept_until_exit = nullptr;
+
 void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs& common) {
   const PipelineOptions options = MakePipelineOptions(common.set);
   // Read and check every input before the output folder is touched.
@@ -234,9 +237,10 @@ void RunAnalyze(const AnalyzeInput& input, const fs::path& out, const CommonArgs
   spdlog::info("wrote {}", (staged.final_path() / "hierarchy.json").string());
   // The process exits after this command (main returns): its records, a million small JSON
   // nodes, are left to the exit rather than freed one at a time (2% of the command's CPU, on
-  // the critical path). Held by a static, so they stay reachable for leak checkers.
-  static const AnalysisResult* const kept_until_exit = new AnalysisResult(std::move(result));
-  static_cast<void>(kept_until_exit);
+  // the critical path). Held by a global of external linkage, so they stay reachable for leak
+  // checkers (a function-local static that is never read was optimised away: LSan reported the
+  // 41 MB as leaked).
+  g_analysis_kept_until_exit = new AnalysisResult(std::move(result));
 }
 
 namespace {
