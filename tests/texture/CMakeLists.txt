@@ -6,12 +6,12 @@ ecvgrasp_test(texture_test
           seams_test.cpp link_decisions_test.cpp surface_truth_test.cpp texlet_test.cpp
   DEPS ecv_texture ecv_edges ecv_overlay_texture ecv_render_embree ecv_render_test_scenes ecv_scene
   KNOWN_FAILURES
-    # demo/single_standing face 3: its best surface holds 39% of its 74 texlets (70% needed);
+    # demo/single_standing face 3: its best surface holds 37.8% of its 74 texlets (70% needed);
     # (demo/double_touching face 4, the tea box's top: 75.6% of 127 since the texlet links'
     # noise allowance, 68.5% before).
     TextureGroundTruth.EveryBoxFaceCoveredByOnePureSurface
     # The same face, away from the light and seen at 66 deg: texlets cover 68% of its pixels,
-    # the two largest of its 4 surfaces 31% (60% needed); texlets in no surfling (multi-coloured
+    # the two largest of its 4 surfaces 30.6% (60% needed); texlets in no surfling (multi-coloured
     # print: colour pools under 3 texlets) make most of the rest.
     TextureGroundTruth.ShadowedFaceOfTheStandingSaltboxIsCoveredByAtMostTwoSurfaces)
 # One set of defaults from 0.6 to 3 m and 640x480 to 2048x1536 (issue 11, scenes/scale). Known
