@@ -15,6 +15,23 @@
 
 namespace ecvgrasp {
 
+namespace {
+
+constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+
+// Advises [begin rounded up to a huge page, end) onto transparent huge pages and records it.
+[[maybe_unused]] HeapSetup AdviseHugePages(std::uintptr_t begin, std::uintptr_t end) {
+  HeapSetup setup;
+  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  if (end > first && madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE) == 0) {
+    setup.huge_pages = true;
+    setup.reserved = end - first;
+  }
+  return setup;
+}
+
+}  // namespace
+
 HeapSetup PrepareHeap(std::size_t reserve_bytes) {
   HeapSetup setup;
 #ifdef ECVGRASP_WITH_TCMALLOC
@@ -27,14 +44,8 @@ HeapSetup PrepareHeap(std::size_t reserve_bytes) {
   // again: tcmalloc keeps it as one free span and carves the later blocks out of it.
   void* block = std::malloc(reserve_bytes);
   if (block == nullptr) return setup;
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   const auto begin = reinterpret_cast<std::uintptr_t>(block);
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t last = (begin + reserve_bytes) & ~(kHuge - 1);
-  if (last > first && madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) == 0) {
-    setup.huge_pages = true;
-    setup.reserved = last - first;
-  }
+  setup = AdviseHugePages(begin, (begin + reserve_bytes) & ~(kHugePage - 1));
   std::free(block);
   return setup;
 #else
@@ -59,18 +70,12 @@ HeapSetup PrepareHeap(std::size_t reserve_bytes) {
   const auto begin = reinterpret_cast<std::uintptr_t>(block);
   std::free(block);
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
   // The block must be where the heap grew (a preloaded allocator may put it elsewhere).
-  if (end == static_cast<std::uintptr_t>(-1) || end < first || end - begin < reserve_bytes ||
+  if (end == static_cast<std::uintptr_t>(-1) || end < begin || end - begin < reserve_bytes ||
       end - begin > 2 * reserve_bytes) {
     return setup;
   }
-  if (madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE) == 0) {
-    setup.huge_pages = true;
-    setup.reserved = end - first;
-  }
-  return setup;
+  return AdviseHugePages(begin, end);
 #endif
 #endif
 }
